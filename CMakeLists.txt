@@ -1,0 +1,54 @@
+cmake_minimum_required(VERSION 3.16)
+project(HexCut VERSION 0.1.0 LANGUAGES CXX)
+
+# Tests, examples and benchmarks default to ON only when hexcut is the top-level project.
+set(_hexcut_top OFF)
+if(CMAKE_CURRENT_SOURCE_DIR STREQUAL CMAKE_SOURCE_DIR)
+  set(_hexcut_top ON)
+endif()
+option(HEXCUT_BUILD_TESTS "Build the doctest suite" ${_hexcut_top})
+option(HEXCUT_BUILD_EXAMPLES "Build the example programs" ${_hexcut_top})
+option(HEXCUT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${_hexcut_top})
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_program(HEXCUT_CCACHE ccache)
+if(HEXCUT_CCACHE AND _hexcut_top)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${HEXCUT_CCACHE})
+endif()
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(hexcut_dependencies)
+
+# --- hexcut::hexcut: the header-only core (Eigen + OpenMesh, no CGAL) ---------------------------
+add_library(hexcut INTERFACE)
+add_library(hexcut::hexcut ALIAS hexcut)
+target_compile_features(hexcut INTERFACE cxx_std_17)
+target_include_directories(hexcut INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(hexcut INTERFACE Eigen3::Eigen hexcut_openmesh)
+# OpenMesh's headers need this to pull in their template bodies.
+target_compile_definitions(hexcut INTERFACE _USE_MATH_DEFINES)
+
+# --- hexcut::cgal: the CGAL intersection kernel (only headers under Kernel/Cgal include CGAL) ---
+add_library(hexcut_cgal INTERFACE)
+add_library(hexcut::cgal ALIAS hexcut_cgal)
+target_link_libraries(hexcut_cgal INTERFACE hexcut CGAL::CGAL)
+target_compile_definitions(hexcut_cgal INTERFACE CGAL_DISABLE_ROUNDING_MATH_CHECK)
+set_target_properties(hexcut_cgal PROPERTIES EXPORT_NAME cgal)
+
+include(hexcut_install)
+
+if(HEXCUT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(HEXCUT_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(HEXCUT_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

@@ -1,0 +1,11 @@
+# Every example is a target, built and run in CI.
+function(hexcut_add_example name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE hexcut::cgal)
+endfunction()
+file(GLOB _examples CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+foreach(src ${_examples})
+  get_filename_component(name ${src} NAME_WE)
+  string(REPLACE "_" "-" name ${name})
+  hexcut_add_example(${name} ${src})
+endforeach()

@@ -1,0 +1,29 @@
+#pragma once
+/// \file MeshData.hh
+/// The file-format-neutral content of a hex mesh file: what every reader produces and every
+/// writer consumes. HexMeshT is built from it (see HexMeshIO.hh), so readers know nothing of
+/// the topology and the mesh knows nothing of file formats.
+#include <hexcut/Core/Types.hh>
+#include <string>
+#include <vector>
+
+namespace hexcut {
+
+/// A named point or cell data array: n_components values per entity, row after row.
+struct DataArray {
+  std::string name;
+  int n_components = 1;
+  bool integral = false;       ///< integer-valued (ids, tags): written back as int
+  std::vector<double> values;  ///< size = n_entities * n_components
+};
+
+/// Hex node order is VTK's VTK_HEXAHEDRON (type 12): nodes 0-3 the bottom quad counter-clockwise
+/// seen from above (from +w), 4-7 the top quad above them (node i+4 above node i).
+struct MeshData {
+  std::vector<Vec3> points;
+  std::vector<std::array<int, 8>> hexes;
+  std::vector<DataArray> point_data;
+  std::vector<DataArray> cell_data;
+};
+
+} // namespace hexcut
