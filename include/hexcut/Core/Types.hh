@@ -2,6 +2,7 @@
 /// \file Types.hh
 /// Basic vocabulary shared by every hexcut header: points, the error type.
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <array>
 #include <cstdint>
 #include <stdexcept>
