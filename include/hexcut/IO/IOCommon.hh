@@ -1,0 +1,393 @@
+#pragma once
+/// \file IOCommon.hh
+/// Pieces shared by the mesh file readers and writers: a bounds-checked cursor over a file held
+/// in memory (ASCII tokens and binary values), error locations, the structural checks every
+/// reader applies, and the write-to-temp-then-rename file the writers use.
+#include <hexcut/Core/Types.hh>
+#include <hexcut/IO/MeshData.hh>
+
+#include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <functional>
+#include <limits>
+#include <random>
+#include <string>
+#include <string_view>
+#include <system_error>
+#include <vector>
+
+namespace hexcut {
+namespace detail {
+
+// --- reading -------------------------------------------------------------------------------------
+
+/// The whole file in memory. Missing, unreadable or non-regular files are an IoError.
+inline std::string read_whole_file(const std::string& _path) {
+  std::error_code ec;
+  auto st = std::filesystem::status(_path, ec);
+  if (ec || !std::filesystem::exists(st))
+    throw IoError(_path, "open", "cannot open file: no such file");
+  if (!std::filesystem::is_regular_file(st))
+    throw IoError(_path, "open", "cannot open file: not a regular file");
+  std::FILE* f = std::fopen(_path.c_str(), "rb");
+  if (!f) throw IoError(_path, "open", std::string("cannot open file: ") + std::strerror(errno));
+  std::string buf;
+  char chunk[1 << 16];
+  // Read by chunks rather than trusting the size the file system reports (pipes, /proc, races).
+  for (;;) {
+    size_t n = std::fread(chunk, 1, sizeof chunk, f);
+    buf.append(chunk, n);
+    if (n < sizeof chunk) break;
+  }
+  bool bad = std::ferror(f) != 0;
+  std::fclose(f);
+  if (bad) throw IoError(_path, "byte " + std::to_string(buf.size()), "read error");
+  return buf;
+}
+
+inline bool is_space(char _c) {
+  return _c == ' ' || _c == '\n' || _c == '\r' || _c == '\t' || _c == '\v' || _c == '\f';
+}
+
+inline bool iequals(std::string_view _a, std::string_view _b) {
+  if (_a.size() != _b.size()) return false;
+  for (size_t i = 0; i < _a.size(); ++i) {
+    char a = _a[i], b = _b[i];
+    if (a >= 'A' && a <= 'Z') a = char(a - 'A' + 'a');
+    if (b >= 'A' && b <= 'Z') b = char(b - 'A' + 'a');
+    if (a != b) return false;
+  }
+  return true;
+}
+
+/// A token quoted for an error message: short, and binary garbage made visible.
+inline std::string quoted(std::string_view _s) {
+  std::string out = "'";
+  size_t n = std::min<size_t>(_s.size(), 40);
+  for (size_t i = 0; i < n; ++i) {
+    unsigned char c = static_cast<unsigned char>(_s[i]);
+    if (c >= 32 && c < 127) out += char(c);
+    else {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02x", c);
+      out += hex;
+    }
+  }
+  if (_s.size() > n) out += "...";
+  return out + "'";
+}
+
+/// Cursor over a file in memory. Every read is bounds-checked; every failure is an IoError whose
+/// location is "line N" (ASCII files; computed only when an error happens) or "byte N" (binary).
+class Cursor {
+public:
+  Cursor(const std::string& _path, const std::string& _buf)
+      : path_(_path), b_(_buf.data()), p_(_buf.data()), e_(_buf.data() + _buf.size()) {}
+
+  const std::string& path() const { return path_; }
+  const char* pos() const { return p_; }
+  void set_pos(const char* _p) { p_ = _p; }
+  size_t offset() const { return size_t(p_ - b_); }
+  size_t offset(const char* _p) const { return size_t(_p - b_); }
+  const char* at(size_t _offset) const { return b_ + _offset; }
+  size_t remaining() const { return size_t(e_ - p_); }
+  size_t size() const { return size_t(e_ - b_); }
+  bool binary_locations() const { return binary_; }
+  void set_binary_locations(bool _b) { binary_ = _b; }
+
+  std::string where(const char* _p) const {
+    if (binary_) return "byte " + std::to_string(_p - b_);
+    size_t line = 1 + size_t(std::count(b_, _p, '\n'));
+    return "line " + std::to_string(line);
+  }
+  std::string where() const { return where(p_); }
+  [[noreturn]] void fail(const char* _p, const std::string& _reason) const {
+    throw IoError(path_, where(_p), _reason);
+  }
+  [[noreturn]] void fail(const std::string& _reason) const { fail(p_, _reason); }
+
+  void skip_ws() {
+    while (p_ < e_ && is_space(*p_)) ++p_;
+  }
+  bool at_end() {
+    skip_ws();
+    return p_ == e_;
+  }
+  /// Next whitespace-delimited token; empty at the end of the file. tok_ marks where it began.
+  std::string_view token() {
+    skip_ws();
+    tok_ = p_;
+    while (p_ < e_ && !is_space(*p_)) ++p_;
+    return std::string_view(tok_, size_t(p_ - tok_));
+  }
+  std::string_view peek_token() {
+    const char* save = p_;
+    auto t = token();
+    p_ = save;
+    return t;
+  }
+  const char* token_pos() const { return tok_; }
+
+  /// A token that must be there; `_what` names what was expected.
+  std::string_view need_token(const std::string& _what) {
+    auto t = token();
+    if (t.empty()) fail("unexpected end of file, expected " + _what);
+    return t;
+  }
+
+  /// Rest of the current line, without the line break; moves past it.
+  std::string_view line() {
+    const char* s = p_;
+    while (p_ < e_ && *p_ != '\n') ++p_;
+    const char* t = p_;
+    if (p_ < e_) ++p_;
+    while (t > s && (t[-1] == '\r' || t[-1] == ' ' || t[-1] == '\t')) --t;
+    return std::string_view(s, size_t(t - s));
+  }
+  /// Only blanks may remain on this line; move past its line break (binary data follows it).
+  void end_line() {
+    while (p_ < e_ && (*p_ == ' ' || *p_ == '\t' || *p_ == '\r')) ++p_;
+    if (p_ == e_) return;
+    if (*p_ != '\n') fail("unexpected " + quoted(std::string_view(p_, std::min<size_t>(remaining(), 20))) + " at end of line");
+    ++p_;
+  }
+
+  long long integer(const std::string& _what) {
+    auto t = token();
+    if (t.empty()) fail("unexpected end of file, expected " + _what);
+    return to_integer(t, _what);
+  }
+  long long to_integer(std::string_view _t, const std::string& _what) const {
+    const char* s = _t.data();
+    const char* e = s + _t.size();
+    if (s < e && *s == '+') ++s;
+    long long v = 0;
+    auto r = std::from_chars(s, e, v);
+    if (r.ec == std::errc::result_out_of_range) fail(_t.data(), _what + " " + quoted(_t) + " is out of range");
+    if (r.ec != std::errc() || r.ptr != e) fail(_t.data(), "expected " + _what + " (an integer), got " + quoted(_t));
+    return v;
+  }
+  double real(const std::string& _what) {
+    auto t = token();
+    if (t.empty()) fail("unexpected end of file, expected " + _what);
+    return to_real(t, _what);
+  }
+  double to_real(std::string_view _t, const std::string& _what) const {
+    const char* s = _t.data();
+    const char* e = s + _t.size();
+    if (s < e && *s == '+') ++s;
+    double v = 0;
+    auto r = std::from_chars(s, e, v);
+    if (r.ec == std::errc::result_out_of_range) {
+      // from_chars reports under/overflow without a usable value; strtod gives 0 or +-inf.
+      std::string tmp(_t);
+      v = std::strtod(tmp.c_str(), nullptr);
+    } else if (r.ec != std::errc() || r.ptr != e)
+      fail(_t.data(), "expected " + _what + " (a number), got " + quoted(_t));
+    return v;
+  }
+  /// A count: non-negative, and small enough that `_min_bytes_each` bytes per item fit in the rest
+  /// of the file. Checked before anything is allocated, so absurd counts fail at once.
+  size_t count(long long _v, const char* _p, const std::string& _what, double _min_bytes_each) const {
+    if (_v < 0) fail(_p, "negative " + _what + " " + std::to_string(_v));
+    if (_v > std::numeric_limits<int>::max())
+      fail(_p, _what + " " + std::to_string(_v) + " is too large (hexcut indexes with int)");
+    if (double(_v) * _min_bytes_each > double(remaining()) + 1.0)
+      fail(_p, _what + " " + std::to_string(_v) + " cannot fit in the rest of the file (" +
+                   std::to_string(remaining()) + " bytes remain)");
+    return size_t(_v);
+  }
+  size_t read_count(const std::string& _what, double _min_bytes_each) {
+    long long v = integer(_what);
+    return count(v, tok_, _what, _min_bytes_each);
+  }
+
+  // Binary values. need() first; get<T>() assumes the bytes are there.
+  void need(size_t _bytes, const std::string& _what) const {
+    if (_bytes > remaining())
+      fail("unexpected end of file in " + _what + ": " + std::to_string(_bytes) + " bytes needed, " +
+           std::to_string(remaining()) + " remain");
+  }
+  template <class T>
+  T get(bool _swap) {
+    T v;
+    unsigned char tmp[sizeof(T)];
+    std::memcpy(tmp, p_, sizeof(T));
+    if (_swap) std::reverse(tmp, tmp + sizeof(T));
+    std::memcpy(&v, tmp, sizeof(T));
+    p_ += sizeof(T);
+    return v;
+  }
+  void skip(size_t _bytes) { p_ += _bytes; }
+
+private:
+  std::string path_;
+  const char* b_;
+  const char* p_;
+  const char* e_;
+  const char* tok_ = nullptr;
+  bool binary_ = false;
+};
+
+inline bool host_is_little_endian() {
+  const unsigned one = 1;
+  unsigned char c;
+  std::memcpy(&c, &one, 1);
+  return c == 1;
+}
+
+/// Coordinates must be finite: a NaN or an infinity would poison every predicate downstream.
+inline void check_finite_point(const Cursor& _c, const char* _p, const Vec3& _x, size_t _index) {
+  if (!std::isfinite(_x[0]) || !std::isfinite(_x[1]) || !std::isfinite(_x[2])) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "point %zu has a non-finite coordinate (%g %g %g)", _index, _x[0],
+                  _x[1], _x[2]);
+    _c.fail(_p, buf);
+  }
+}
+
+/// Every hex references 8 distinct existing points. `_where_cell` gives the cell's location.
+inline void check_hexes(const std::string& _path, const MeshData& _m,
+                        const std::function<std::string(size_t)>& _where_cell) {
+  const long long np = static_cast<long long>(_m.points.size());
+  for (size_t c = 0; c < _m.hexes.size(); ++c) {
+    const auto& h = _m.hexes[c];
+    for (int i = 0; i < 8; ++i) {
+      if (h[i] < 0 || h[i] >= np)
+        throw IoError(_path, _where_cell(c),
+                      "cell " + std::to_string(c) + ": point index " + std::to_string(h[i]) +
+                          " out of range (the file has " + std::to_string(np) + " points)");
+      for (int j = 0; j < i; ++j)
+        if (h[j] == h[i])
+          throw IoError(_path, _where_cell(c),
+                        "cell " + std::to_string(c) + ": point index " + std::to_string(h[i]) +
+                            " repeated (nodes " + std::to_string(j) + " and " + std::to_string(i) +
+                            "); a hexahedron needs 8 distinct points");
+    }
+  }
+}
+
+/// "3 cells" / "1 cell".
+inline std::string plural(size_t _n, const char* _word) {
+  return std::to_string(_n) + " " + _word + (_n == 1 ? "" : "s");
+}
+
+// --- writing -------------------------------------------------------------------------------------
+
+/// The data a writer is given must be consistent; a writer never writes a file a reader rejects.
+inline void check_for_write(const std::string& _path, const MeshData& _m) {
+  for (size_t i = 0; i < _m.points.size(); ++i)
+    if (!_m.points[i].allFinite())
+      throw IoError(_path, "point " + std::to_string(i), "non-finite coordinate, not written");
+  const long long np = static_cast<long long>(_m.points.size());
+  for (size_t c = 0; c < _m.hexes.size(); ++c)
+    for (int i = 0; i < 8; ++i)
+      if (_m.hexes[c][i] < 0 || _m.hexes[c][i] >= np)
+        throw IoError(_path, "cell " + std::to_string(c),
+                      "point index " + std::to_string(_m.hexes[c][i]) + " out of range (" +
+                          std::to_string(np) + " points), not written");
+  auto check_arrays = [&](const std::vector<DataArray>& _arrays, size_t _n, const char* _kind) {
+    for (const auto& a : _arrays) {
+      if (a.n_components < 1)
+        throw IoError(_path, std::string(_kind) + " array '" + a.name + "'",
+                      "n_components " + std::to_string(a.n_components) + " < 1, not written");
+      if (a.values.size() != _n * size_t(a.n_components))
+        throw IoError(_path, std::string(_kind) + " array '" + a.name + "'",
+                      std::to_string(a.values.size()) + " values, expected " +
+                          std::to_string(_n) + " x " + std::to_string(a.n_components) +
+                          ", not written");
+    }
+  };
+  check_arrays(_m.point_data, _m.points.size(), "point");
+  check_arrays(_m.cell_data, _m.hexes.size(), "cell");
+}
+
+/// Shortest decimal form that reads back to the same double (std::to_chars round-trip guarantee).
+inline void append_real(std::string& _out, double _v) {
+  char buf[32];
+  auto r = std::to_chars(buf, buf + sizeof buf, _v);
+  _out.append(buf, r.ptr);
+}
+inline void append_int(std::string& _out, long long _v) {
+  char buf[24];
+  auto r = std::to_chars(buf, buf + sizeof buf, _v);
+  _out.append(buf, r.ptr);
+}
+
+/// Integral arrays are written as integers only if every value really is one and fits `_max`.
+inline bool all_integers(const std::vector<double>& _v, double _max) {
+  for (double x : _v)
+    if (!(std::floor(x) == x) || x > _max || x < -_max - 1) return false;
+  return true;
+}
+
+/// A file written as "<path>.tmp-XXXXXX" and renamed onto `path` by commit(): a failed or
+/// interrupted write never leaves a half-written file under the final name. Writes are buffered.
+class AtomicFile {
+public:
+  explicit AtomicFile(const std::string& _path) : path_(_path) {
+    std::random_device rd;
+    std::mt19937_64 rng((uint64_t(rd()) << 32) ^ uint64_t(
+        std::chrono::steady_clock::now().time_since_epoch().count()));
+    for (int attempt = 0; attempt < 16 && !f_; ++attempt) {
+      char suffix[16];
+      std::snprintf(suffix, sizeof suffix, ".tmp-%06x", unsigned(rng() & 0xffffff));
+      tmp_ = _path + suffix;
+      f_ = std::fopen(tmp_.c_str(), "wbx");  // "x": never clobber an existing file
+      if (!f_ && errno != EEXIST) break;
+    }
+    if (!f_)
+      throw IoError(_path, "open", std::string("cannot create temporary file: ") + std::strerror(errno));
+    buf_.reserve(1 << 20);
+  }
+  ~AtomicFile() {
+    if (f_) std::fclose(f_);
+    if (!committed_) std::remove(tmp_.c_str());
+  }
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+
+  /// The buffer to append to; call maybe_flush() now and then.
+  std::string& buf() { return buf_; }
+  void maybe_flush() {
+    if (buf_.size() >= (1 << 20)) flush();
+  }
+  void flush() {
+    if (!buf_.empty() && std::fwrite(buf_.data(), 1, buf_.size(), f_) != buf_.size())
+      throw IoError(path_, "write", std::string("write failed: ") + std::strerror(errno));
+    buf_.clear();
+  }
+  void commit() {
+    flush();
+    int rc = std::fclose(f_);
+    f_ = nullptr;
+    if (rc != 0) throw IoError(path_, "write", std::string("write failed: ") + std::strerror(errno));
+    if (std::rename(tmp_.c_str(), path_.c_str()) != 0)
+      throw IoError(path_, "rename", std::string("cannot rename temporary file: ") + std::strerror(errno));
+    committed_ = true;
+  }
+
+private:
+  std::string path_, tmp_;
+  std::FILE* f_ = nullptr;
+  std::string buf_;
+  bool committed_ = false;
+};
+
+/// Big-endian binary output (legacy VTK's byte order).
+template <class T>
+inline void append_be(std::string& _out, T _v) {
+  unsigned char tmp[sizeof(T)];
+  std::memcpy(tmp, &_v, sizeof(T));
+  if (host_is_little_endian()) std::reverse(tmp, tmp + sizeof(T));
+  _out.append(reinterpret_cast<const char*>(tmp), sizeof(T));
+}
+
+} // namespace detail
+} // namespace hexcut
