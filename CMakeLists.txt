@@ -29,13 +29,18 @@ target_compile_features(hexcut INTERFACE cxx_std_17)
 target_include_directories(hexcut INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(hexcut INTERFACE Eigen3::Eigen hexcut_openmesh)
+# hexcut_openmesh (build tree) / hexcut::openmesh (installed, made by hexcutConfig.cmake) wrap
+# whichever OpenMesh target the consumer's OpenMesh provides.
+target_link_libraries(hexcut INTERFACE Eigen3::Eigen
+  $<BUILD_INTERFACE:hexcut_openmesh> $<INSTALL_INTERFACE:hexcut::openmesh>)
 # OpenMesh's headers need this to pull in their template bodies.
 target_compile_definitions(hexcut INTERFACE _USE_MATH_DEFINES)
 
 # --- hexcut::cgal: the CGAL intersection kernel (only headers under Kernel/Cgal include CGAL) ---
 add_library(hexcut_cgal INTERFACE)
 add_library(hexcut::cgal ALIAS hexcut_cgal)
+# (CGAL 5's config makes CGAL::CGAL an ALIAS of its imported target CGAL, so the exported
+# link reads "CGAL"; the installed config runs find_dependency(CGAL), which defines it.)
 target_link_libraries(hexcut_cgal INTERFACE hexcut CGAL::CGAL)
 target_compile_definitions(hexcut_cgal INTERFACE CGAL_DISABLE_ROUNDING_MATH_CHECK)
 set_target_properties(hexcut_cgal PROPERTIES EXPORT_NAME cgal)

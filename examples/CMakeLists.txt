@@ -1,7 +1,18 @@
-# Every example is a target, built and run in CI.
+# Every example is a target, built and run in CI. examples/foo_bar.cc becomes the program
+# foo-bar in build/examples/. hexcut.cc gives the target hexcut-cli (the name hexcut belongs to
+# the library target) whose program is still called hexcut.
+set(HEXCUT_TOOLS hexcut hexcut-info)  # installed with the package (bin/)
 function(hexcut_add_example name)
-  add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE hexcut::cgal)
+  set(target ${name})
+  if(name STREQUAL "hexcut")
+    set(target hexcut-cli)
+  endif()
+  add_executable(${target} ${ARGN})
+  set_target_properties(${target} PROPERTIES OUTPUT_NAME ${name})
+  target_link_libraries(${target} PRIVATE hexcut::cgal)
+  if(name IN_LIST HEXCUT_TOOLS)
+    install(TARGETS ${target} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} OPTIONAL)
+  endif()
 endfunction()
 file(GLOB _examples CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 foreach(src ${_examples})

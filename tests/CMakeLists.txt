@@ -19,3 +19,17 @@ target_compile_definitions(hexcut_kernel_tests PRIVATE
   HEXCUT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   HEXCUT_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 doctest_discover_tests(hexcut_kernel_tests)
+
+# Packaging: cmake --install into a temp prefix, then build and run tests/consumer against it.
+# Runs the whole install, so it needs the build to be complete (ctest after cmake --build).
+add_test(NAME hexcut_install_consumer
+  COMMAND ${CMAKE_COMMAND}
+    -DHEXCUT_BINARY_DIR=${CMAKE_BINARY_DIR}
+    -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer
+    -DGENERATOR=${CMAKE_GENERATOR}
+    -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+    -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+    -DCONFIG=$<CONFIG>
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer_test.cmake)
+set_tests_properties(hexcut_install_consumer PROPERTIES TIMEOUT 900 LABELS packaging)
