@@ -67,7 +67,7 @@ inline bool iequals(std::string_view _a, std::string_view _b) {
 }
 
 /// A token quoted for an error message: short, and binary garbage made visible.
-inline std::string quoted(std::string_view _s) {
+inline std::string quote_text(std::string_view _s) {
   std::string out = "'";
   size_t n = std::min<size_t>(_s.size(), 40);
   for (size_t i = 0; i < n; ++i) {
@@ -154,7 +154,7 @@ public:
   void end_line() {
     while (p_ < e_ && (*p_ == ' ' || *p_ == '\t' || *p_ == '\r')) ++p_;
     if (p_ == e_) return;
-    if (*p_ != '\n') fail("unexpected " + quoted(std::string_view(p_, std::min<size_t>(remaining(), 20))) + " at end of line");
+    if (*p_ != '\n') fail("unexpected " + quote_text(std::string_view(p_, std::min<size_t>(remaining(), 20))) + " at end of line");
     ++p_;
   }
 
@@ -169,8 +169,8 @@ public:
     if (s < e && *s == '+') ++s;
     long long v = 0;
     auto r = std::from_chars(s, e, v);
-    if (r.ec == std::errc::result_out_of_range) fail(_t.data(), _what + " " + quoted(_t) + " is out of range");
-    if (r.ec != std::errc() || r.ptr != e) fail(_t.data(), "expected " + _what + " (an integer), got " + quoted(_t));
+    if (r.ec == std::errc::result_out_of_range) fail(_t.data(), _what + " " + quote_text(_t) + " is out of range");
+    if (r.ec != std::errc() || r.ptr != e) fail(_t.data(), "expected " + _what + " (an integer), got " + quote_text(_t));
     return v;
   }
   double real(const std::string& _what) {
@@ -189,7 +189,7 @@ public:
       std::string tmp(_t);
       v = std::strtod(tmp.c_str(), nullptr);
     } else if (r.ec != std::errc() || r.ptr != e)
-      fail(_t.data(), "expected " + _what + " (a number), got " + quoted(_t));
+      fail(_t.data(), "expected " + _what + " (a number), got " + quote_text(_t));
     return v;
   }
   /// A count: non-negative, and small enough that `_min_bytes_each` bytes per item fit in the rest

@@ -149,14 +149,14 @@ private:
     auto l1 = c_.line();
     const std::string_view magic = "# vtk DataFile Version";
     if (l1.size() < magic.size() || !iequals(l1.substr(0, magic.size()), magic))
-      fail(p1, "not a legacy VTK file: line 1 is " + quoted(l1) + ", expected '" +
+      fail(p1, "not a legacy VTK file: line 1 is " + quote_text(l1) + ", expected '" +
                    std::string(magic) + " x.y'");
     c_.line();  // title, free text
     const char* p3 = c_.pos();
     auto l3 = split_words(c_.line());
     if (l3.size() == 1 && iequals(l3[0], "ASCII")) binary_ = false;
     else if (l3.size() == 1 && iequals(l3[0], "BINARY")) binary_ = true;
-    else fail(p3, "line 3 must be ASCII or BINARY, got " + quoted(l3.empty() ? "" : l3[0]));
+    else fail(p3, "line 3 must be ASCII or BINARY, got " + quote_text(l3.empty() ? "" : l3[0]));
     c_.set_binary_locations(binary_);
   }
 
@@ -169,7 +169,7 @@ private:
     if (_i >= _a.size()) fail(_p, "missing data type");
     auto t = vtk_type(_a[_i]);
     if (t.kind == VtkType::Invalid)
-      fail(_p, "unsupported data type " + quoted(_a[_i]) +
+      fail(_p, "unsupported data type " + quote_text(_a[_i]) +
                    " (expected int, long, vtkIdType, float, double, unsigned_char, ...)");
     return t;
   }
@@ -241,7 +241,7 @@ private:
       have_dataset_ = true;
       return;
     }
-    if (!have_dataset_) fail(_p, "expected DATASET UNSTRUCTURED_GRID, got " + quoted(_kw));
+    if (!have_dataset_) fail(_p, "expected DATASET UNSTRUCTURED_GRID, got " + quote_text(_kw));
     if (iequals(_kw, "POINTS")) return points(_p, _a);
     if (iequals(_kw, "CELLS")) return cells(_p, _a);
     if (iequals(_kw, "CELL_TYPES")) return cell_types(_p, _a);
@@ -255,7 +255,7 @@ private:
       return;
     }
     if (iequals(_kw, "FIELD")) return field(_p, _a);
-    if (attr_ == 0) fail(_p, "unexpected keyword " + quoted(_kw));
+    if (attr_ == 0) fail(_p, "unexpected keyword " + quote_text(_kw));
     std::vector<DataArray>& out = attr_ == 1 ? m_.point_data : m_.cell_data;
     auto add = [&](std::string_view _name, int _ncomp, VtkType _t, const std::string& _what) {
       DataArray a;
@@ -311,7 +311,7 @@ private:
                   "LOOKUP_TABLE");
       return;
     }
-    fail(_p, "unknown keyword " + quoted(_kw));
+    fail(_p, "unknown keyword " + quote_text(_kw));
   }
 
   void skip_lookup_table_line() {
@@ -411,7 +411,7 @@ private:
   VtkType offsets_type(const char* _p, std::string_view _kw) {
     auto kw = c_.token();
     const char* at = c_.token_pos();
-    if (!iequals(kw, _kw)) fail(at, "expected " + std::string(_kw) + ", got " + quoted(kw));
+    if (!iequals(kw, _kw)) fail(at, "expected " + std::string(_kw) + ", got " + quote_text(kw));
     auto a = split_words(c_.line());
     auto t = arg_type(a, 0, at);
     if (!t.integral() || t.kind == VtkType::Bit) fail(at, std::string(_kw) + " must have an integer type");
@@ -487,17 +487,17 @@ private:
       auto tname = c_.need_token("FIELD array type");
       c_.end_line();
       if (iequals(tname, "string") || iequals(tname, "utf8_string") || iequals(tname, "variant"))
-        fail(at, "FIELD array " + quoted(name) + " of type " + std::string(tname) + " not supported");
+        fail(at, "FIELD array " + quote_text(name) + " of type " + std::string(tname) + " not supported");
       auto t = vtk_type(tname);
-      if (t.kind == VtkType::Invalid) fail(at, "unsupported data type " + quoted(tname));
-      if (nc < 1 || nc > 1000000) fail(at, "FIELD array " + quoted(name) + ": bad component count " + std::to_string(nc));
+      if (t.kind == VtkType::Invalid) fail(at, "unsupported data type " + quote_text(tname));
+      if (nc < 1 || nc > 1000000) fail(at, "FIELD array " + quote_text(name) + ": bad component count " + std::to_string(nc));
       size_t ntup = c_.count(nt, at, "FIELD array tuple count", double(nc) * min_bytes(t));
       DataArray arr;
       arr.name = vtk_decode_name(name);
       arr.n_components = int(nc);
       arr.integral = t.integral();
       if (attr_ != 0 && ntup != attr_n_)
-        fail(at, "FIELD array " + quoted(name) + " has " + std::to_string(ntup) + " tuples, expected " +
+        fail(at, "FIELD array " + quote_text(name) + " has " + std::to_string(ntup) + " tuples, expected " +
                      std::to_string(attr_n_));
       read_values(ntup * size_t(nc), t, arr.values, "FIELD array " + arr.name);
       if (attr_ == 1) m_.point_data.push_back(std::move(arr));
