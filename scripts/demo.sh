@@ -6,6 +6,10 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/common.sh
 
+if [ ! -f examples/hexcut.cc ] || [ ! -f examples/hexcut_info.cc ]; then
+  echo "demo.sh: examples/hexcut.cc / examples/hexcut_info.cc are not there yet" >&2
+  exit 1
+fi
 hexcut_deps
 hexcut_configure
 hexcut_build --target hexcut-cli hexcut-info

@@ -4,12 +4,12 @@
 #if __has_include(<hexcut/Kernel/Cgal/CgalKernelT.hh>)
 #include <hexcut/Kernel/Cgal/CgalKernelT.hh>
 #endif
-#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <iostream>
 
 int main() {
-  using K = CGAL::Exact_predicates_exact_constructions_kernel;
+  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
   const hexcut::MeshData d = hexcut::make_grid(1, 1, 1);
   const auto& p = d.points;
   const auto o = CGAL::orientation(K::Point_3(p[0].x(), p[0].y(), p[0].z()), K::Point_3(p[1].x(), p[1].y(), p[1].z()),
