@@ -210,6 +210,9 @@ public:
   template <class T, class Tag> T& property(PropertyHandleT<T, Tag> _ph, HandleT<Tag> _h) { return property(_ph)[_h.idx()]; }
   template <class T, class Tag> const T& property(PropertyHandleT<T, Tag> _ph, HandleT<Tag> _h) const { return property(_ph)[_h.idx()]; }
 
+  /// Gives a cell (vertex) the property values of another, e.g. a new hex those of its neighbour.
+  void copy_properties(CellHandle _from, CellHandle _to) { cprops_.copy(_from.idx(), _to.idx()); }
+  void copy_properties(VertexHandle _from, VertexHandle _to) { vprops_.copy(_from.idx(), _to.idx()); }
   const PropertyContainer& vertex_properties() const { return vprops_; }
   const PropertyContainer& cell_properties() const { return cprops_; }
 

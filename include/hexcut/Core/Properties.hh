@@ -21,6 +21,8 @@ public:
   /// Keeps entries i with _new_index[i] >= 0, moving them to _new_index[i].
   virtual void compact(const std::vector<int>& _new_index, std::size_t _n_new) = 0;
   virtual const std::type_info& type() const = 0;
+  /// Copies entry _from to entry _to (new entities inheriting a neighbour's data).
+  virtual void copy(std::size_t _from, std::size_t _to) = 0;
 
 private:
   std::string name_;
@@ -39,6 +41,7 @@ public:
     data_.swap(out);
   }
   const std::type_info& type() const override { return typeid(T); }
+  void copy(std::size_t _from, std::size_t _to) override { data_[_to] = data_[_from]; }
   std::vector<T>& data() { return data_; }
   const std::vector<T>& data() const { return data_; }
 
@@ -97,6 +100,9 @@ public:
   }
   void compact(const std::vector<int>& _new_index, std::size_t _n_new) {
     for (auto& p : props_) if (p) p->compact(_new_index, _n_new);
+  }
+  void copy(std::size_t _from, std::size_t _to) {
+    for (auto& p : props_) if (p) p->copy(_from, _to);
   }
   /// Names and types of the live properties (for writers that carry data arrays along).
   std::vector<std::pair<std::string, const std::type_info*>> list() const {

@@ -1,0 +1,107 @@
+#pragma once
+/// \file CellDeletion.hh
+/// Stage 3 of the paper, decided early: which hexes lie inside the tool. A hex goes when its
+/// centroid is inside; then the kept set is repaired so its boundary stays a manifold (no two
+/// kept groups touching only at an edge or a node, no pinched cavity), because pillowing and
+/// the evaluator's closed-boundary check both need a manifold surface. The cells are actually
+/// removed after pillowing, by delete_marked_cells().
+#include <hexcut/Core/HexMeshT.hh>
+#include <chrono>
+
+namespace hexcut {
+
+struct CellDeletionResult {
+  std::vector<unsigned char> remove;  ///< per cell handle: 1 = inside the tool, deleted
+  std::size_t n_inside = 0;           ///< centroids inside the tool
+  std::size_t n_restored = 0;         ///< inside hexes kept to keep the boundary manifold
+  double seconds = 0.0;
+};
+
+namespace detail {
+/// Number of face-connected groups among the cells of _v's star that satisfy _pred.
+template <class Mesh, class Pred>
+int star_components(const Mesh& _m, VertexHandle _v, Pred _pred, std::vector<CellHandle>* _smallest = nullptr) {
+  auto star = _m.vertex_cells(_v);
+  std::vector<int> comp(star.size(), -1);
+  int nc = 0;
+  std::vector<std::vector<CellHandle>> groups;
+  for (std::size_t i = 0; i < star.size(); ++i) {
+    if (comp[i] >= 0 || !_pred(star[i])) continue;
+    groups.emplace_back();
+    std::vector<std::size_t> stack{i};
+    comp[i] = nc;
+    while (!stack.empty()) {
+      std::size_t k = stack.back();
+      stack.pop_back();
+      groups.back().push_back(star[k]);
+      for (FaceHandle f : _m.cell_faces(star[k])) {
+        bool has_v = false;
+        for (auto fv : _m.face_vertices(f)) has_v |= fv == _v;
+        if (!has_v) continue;
+        CellHandle o = _m.face_other_cell(f, star[k]);
+        if (!o.is_valid()) continue;
+        for (std::size_t j = 0; j < star.size(); ++j)
+          if (star[j] == o && comp[j] < 0 && _pred(o)) { comp[j] = nc; stack.push_back(j); }
+      }
+    }
+    ++nc;
+  }
+  if (_smallest && nc > 1) {
+    std::size_t best = 0;
+    for (std::size_t g = 1; g < groups.size(); ++g) if (groups[g].size() < groups[best].size()) best = g;
+    *_smallest = groups[best];
+  }
+  return nc;
+}
+}  // namespace detail
+
+/// Marks the hexes to delete. `_inside(p)` is the kernel's strict inside test.
+template <class Mesh, class Inside>
+CellDeletionResult classify_cells(const Mesh& _m, Inside&& _inside) {
+  auto t0 = std::chrono::steady_clock::now();
+  CellDeletionResult R;
+  R.remove.assign(_m.n_cells_storage(), 0);
+  for (CellHandle c : _m.cells()) {
+    Vec3 cen(0, 0, 0);
+    for (auto& p : _m.cell_points(c)) cen += p / 8.0;
+    if (_inside(cen)) { R.remove[c.idx()] = 1; ++R.n_inside; }
+  }
+  // Repair: where kept cells around a node fall into several groups, or (inside the mesh) the
+  // deleted ones do, restore the smallest deleted group. Restoring only ever adds cells, so
+  // this terminates.
+  auto kept = [&](CellHandle c) { return !R.remove[c.idx()]; };
+  auto gone = [&](CellHandle c) { return R.remove[c.idx()] != 0; };
+  bool changed = true;
+  for (int pass = 0; changed && pass < 50; ++pass) {
+    changed = false;
+    for (VertexHandle v : _m.vertices()) {
+      auto star = _m.vertex_cells(v);
+      bool any_k = false, any_r = false;
+      for (CellHandle c : star) (kept(c) ? any_k : any_r) = true;
+      if (!any_k || !any_r) continue;
+      std::vector<CellHandle> small;
+      int nk = detail::star_components(_m, v, kept);
+      int nr = detail::star_components(_m, v, gone, &small);
+      if (nk > 1) {
+        // several kept groups meet only at v: restore all deleted cells of the star
+        for (CellHandle c : star) if (gone(c)) { R.remove[c.idx()] = 0; ++R.n_restored; }
+        changed = true;
+      } else if (nr > 1 && !_m.is_boundary(v)) {
+        for (CellHandle c : small) { R.remove[c.idx()] = 0; ++R.n_restored; }
+        changed = true;
+      }
+    }
+  }
+  R.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return R;
+}
+
+/// Deletes the marked cells and compacts the mesh; returns the old->new vertex map.
+template <class Mesh>
+std::vector<int> delete_marked_cells(Mesh& _m, const std::vector<unsigned char>& _remove) {
+  for (std::size_t c = 0; c < _remove.size() && c < _m.n_cells_storage(); ++c)
+    if (_remove[c]) _m.delete_cell(CellHandle(int(c)));
+  return _m.garbage_collection();
+}
+
+}  // namespace hexcut

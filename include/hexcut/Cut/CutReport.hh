@@ -1,0 +1,89 @@
+#pragma once
+/// \file CutReport.hh
+/// What a cut did, stage by stage: counts, times and quality, and its JSON form (--report).
+#include <hexcut/Quality/QualityStats.hh>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace hexcut {
+
+struct StageReport {
+  std::string name;
+  double seconds = 0;
+  std::vector<std::pair<std::string, double>> counts;
+  bool has_quality = false;
+  QualityStats quality;
+};
+
+struct CutReport {
+  std::size_t n_hex_in = 0, n_hex_out = 0, n_nodes_in = 0, n_nodes_out = 0;
+  double h = 0;
+  bool unchanged = false;  ///< the tool missed the mesh
+  std::string notice;
+  std::size_t nages_gp = 0, nages_ip = 0, nages_ge = 0, nages_il = 0, nages_f = 0;
+  QualityStats quality_in, quality;
+  std::vector<double> worst_values;
+  std::vector<int> worst_cells;
+  std::vector<std::size_t> histogram;
+  std::vector<StageReport> stages;
+  double seconds_total = 0;
+
+  StageReport& stage(const std::string& _name) {
+    for (auto& s : stages) if (s.name == _name) return s;
+    stages.push_back(StageReport{_name});
+    return stages.back();
+  }
+};
+
+namespace detail {
+inline std::string jnum(double _v) {
+  std::string s;
+  json_number(s, _v);
+  return s;
+}
+inline std::string jstr(const std::string& _s) {
+  std::string o = "\"";
+  for (char c : _s) {
+    if (c == '"' || c == '\\') { o += '\\'; o += c; }
+    else if (c == '\n') o += "\\n";
+    else if (static_cast<unsigned char>(c) < 0x20) { char b[8]; std::snprintf(b, sizeof b, "\\u%04x", c); o += b; }
+    else o += c;
+  }
+  return o + "\"";
+}
+}  // namespace detail
+
+inline std::string to_json(const CutReport& _r) {
+  using detail::jnum;
+  std::string s = "{\n";
+  s += "  \"n_hex_in\": " + std::to_string(_r.n_hex_in) + ",\n";
+  s += "  \"n_hex_out\": " + std::to_string(_r.n_hex_out) + ",\n";
+  s += "  \"n_nodes_in\": " + std::to_string(_r.n_nodes_in) + ",\n";
+  s += "  \"n_nodes_out\": " + std::to_string(_r.n_nodes_out) + ",\n";
+  s += "  \"h\": " + jnum(_r.h) + ",\n";
+  s += "  \"unchanged\": " + std::string(_r.unchanged ? "true" : "false") + ",\n";
+  if (!_r.notice.empty()) s += "  \"notice\": " + detail::jstr(_r.notice) + ",\n";
+  s += "  \"nages\": {\"gp\": " + std::to_string(_r.nages_gp) + ", \"ip\": " + std::to_string(_r.nages_ip) +
+       ", \"ge\": " + std::to_string(_r.nages_ge) + ", \"il\": " + std::to_string(_r.nages_il) +
+       ", \"f\": " + std::to_string(_r.nages_f) + "},\n";
+  s += "  \"sj_in\": " + to_json(_r.quality_in) + ",\n";
+  s += "  \"sj\": " + to_json(_r.quality) + ",\n";
+  s += "  \"sj_histogram\": {\"lo\": -1, \"hi\": 1, \"counts\": [";
+  for (std::size_t i = 0; i < _r.histogram.size(); ++i) s += (i ? ", " : "") + std::to_string(_r.histogram[i]);
+  s += "]},\n  \"worst_hexes\": [";
+  for (std::size_t i = 0; i < _r.worst_cells.size(); ++i)
+    s += std::string(i ? ", " : "") + "{\"id\": " + std::to_string(_r.worst_cells[i]) + ", \"sj\": " + jnum(_r.worst_values[i]) + "}";
+  s += "],\n  \"stages\": [\n";
+  for (std::size_t i = 0; i < _r.stages.size(); ++i) {
+    const auto& st = _r.stages[i];
+    s += "    {\"name\": " + detail::jstr(st.name) + ", \"seconds\": " + jnum(st.seconds);
+    for (auto& [k, v] : st.counts) s += ", " + detail::jstr(k) + ": " + jnum(v);
+    if (st.has_quality) s += ", \"sj\": " + to_json(st.quality);
+    s += "}" + std::string(i + 1 < _r.stages.size() ? "," : "") + "\n";
+  }
+  s += "  ],\n  \"seconds_total\": " + jnum(_r.seconds_total) + "\n}\n";
+  return s;
+}
+
+}  // namespace hexcut

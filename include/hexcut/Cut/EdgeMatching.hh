@@ -1,0 +1,131 @@
+#pragma once
+/// \file EdgeMatching.hh
+/// Stage 2b: each NAGES edge gets a path of mesh edges between its matched end nodes, found by
+/// the PathFinder policy (A* by default). Intersection lines (il) run on the rim of the cut
+/// surface; tool feature edges (ge) across it. A node belongs to one curve only, except the
+/// end nodes shared at junctions. Path nodes are spread along the curve by arc length in the
+/// proportions of the original path, so they keep their spacing.
+#include <hexcut/Cut/Matching.hh>
+#include <hexcut/Path/PathGraph.hh>
+#include <chrono>
+
+namespace hexcut {
+
+namespace detail {
+/// Nearest free node to _p among those _ok accepts.
+template <class Mesh, class Ok>
+int nearest_node(const Mesh& _m, const CutSurface& _Q, const MatchState& _S, const Vec3& _p, Ok&& _ok) {
+  int best = -1;
+  double bd = 1e300;
+  for (std::size_t i = 0; i < _Q.nodes.size(); ++i) {
+    if (_S.assigned[i] || !_ok(int(i))) continue;
+    double d = (_m.point(_Q.nodes[i]) - _p).norm();
+    if (d < bd) { bd = d; best = int(i); }
+  }
+  return best;
+}
+}  // namespace detail
+
+template <class Mesh, class PathFinder>
+void match_edges(const Mesh& _m, const BoundaryModelT<Mesh>& _bm, const Nages& _N, const CutSurface& _Q,
+                 const PathFinder& _finder, MatchState& _S) {
+  auto t0 = std::chrono::steady_clock::now();
+  PathGraph G;
+  G.pos.resize(_Q.nodes.size());
+  for (std::size_t i = 0; i < _Q.nodes.size(); ++i) G.pos[i] = _m.point(_Q.nodes[i]);
+  G.adj.assign(_Q.nodes.size(), {});
+  for (std::size_t e = 0; e < _Q.edges.size(); ++e) {
+    G.adj[_Q.edges[e][0]].emplace_back(_Q.edges[e][1], int(e));
+    G.adj[_Q.edges[e][1]].emplace_back(_Q.edges[e][0], int(e));
+  }
+  _S.edge_nodes.assign(_N.edges.size(), {});
+  std::vector<unsigned char> rim_edge(_Q.edges.size()), inner_edge(_Q.edges.size());
+  for (std::size_t e = 0; e < _Q.edges.size(); ++e) { rim_edge[e] = _Q.is_rim_edge(int(e)); inner_edge[e] = !rim_edge[e]; }
+
+  _S.curve_edge.assign(_Q.edges.size(), 0);
+  auto place = [&](int ei, const std::vector<int>& path, double s0, double s1) {
+    const Curve& C = _N.edges[ei].curve;
+    for (std::size_t k = 1; k < path.size(); ++k)
+      for (auto [nb, e] : G.adj[path[k - 1]]) if (nb == path[k]) _S.curve_edge[e] = 1;
+    double T = 0;
+    std::vector<double> t{0.0};
+    for (std::size_t k = 1; k < path.size(); ++k) { T += (G.pos[path[k]] - G.pos[path[k - 1]]).norm(); t.push_back(T); }
+    for (std::size_t k = 0; k < path.size(); ++k) {
+      int n = path[k];
+      bool end = (k == 0 || k + 1 == path.size());
+      if (end && _S.constraint[n].kind == NodeConstraint::Fixed) continue;
+      double s = T > 0 ? s0 + (s1 - s0) * t[k] / T : s0;
+      _S.target[n] = C.at(s);
+      _S.constraint[n] = NodeConstraint{NodeConstraint::ToolCurve, ei, C.normalize(s)};
+      _S.assigned[n] = 1;
+    }
+  };
+  auto run = [&](int ei, const Curve& leg, int from, int to, const std::vector<unsigned char>& allowed) {
+    G.edge_allowed = allowed;
+    G.blocked = _S.assigned;
+    PathRequest r;
+    r.curve = &leg;
+    r.from = from;
+    r.to = to;
+    r.h = _bm.h;
+    (void)ei;
+    return _finder.find(G, r);
+  };
+  // il first: they live on the rim and anchor the ge ends
+  for (int pass = 0; pass < 2; ++pass) {
+    for (std::size_t ei = 0; ei < _N.edges.size(); ++ei) {
+      const NagesEdge& E = _N.edges[ei];
+      bool il = E.kind == NagesKind::il;
+      if ((pass == 0) != il) continue;
+      const auto& allowed = il ? rim_edge : inner_edge;
+      const Curve& C = E.curve;
+      if (!C.closed()) {
+        int a = E.p0 >= 0 ? _S.point_node[E.p0] : -1, b = E.p1 >= 0 ? _S.point_node[E.p1] : -1;
+        auto ok = [&](int n) { return il ? bool(_Q.rim_node[n]) : !_Q.rim_node[n]; };
+        if (a < 0) a = detail::nearest_node(_m, _Q, _S, C.front(), ok);
+        if (b < 0) b = detail::nearest_node(_m, _Q, _S, C.back(), ok);
+        if (a < 0 || b < 0 || a == b) { ++_S.edges_failed; continue; }
+        auto path = run(int(ei), C, a, b, allowed);
+        if (path.empty()) { ++_S.edges_failed; continue; }
+        place(int(ei), path, 0.0, C.length());
+        _S.edge_nodes[ei] = path;
+        ++_S.edges_matched;
+      } else {
+        // a closed curve: three anchors at thirds of its length, three legs
+        auto ok = [&](int n) { return il ? bool(_Q.rim_node[n]) : !_Q.rim_node[n]; };
+        const double L = C.length();
+        std::array<int, 3> anc;
+        std::array<double, 3> s;
+        bool good = true;
+        for (int k = 0; k < 3; ++k) {
+          Vec3 p = C.at(L * k / 3.0);
+          anc[k] = detail::nearest_node(_m, _Q, _S, p, ok);
+          if (anc[k] < 0) { good = false; break; }
+          s[k] = C.project(G.pos[anc[k]]).s;
+          _S.assigned[anc[k]] = 1;  // reserve it from the other legs
+        }
+        if (!good || anc[0] == anc[1] || anc[1] == anc[2] || anc[0] == anc[2]) { ++_S.edges_failed; continue; }
+        std::vector<int> full;
+        bool all = true;
+        for (int k = 0; k < 3; ++k) {
+          double sa = s[k], sb = s[(k + 1) % 3];
+          while (sb <= sa) sb += L;
+          Curve leg = C.sub(sa, sb);
+          _S.assigned[anc[k]] = 0;
+          _S.assigned[anc[(k + 1) % 3]] = 0;
+          auto path = run(int(ei), leg, anc[k], anc[(k + 1) % 3], allowed);
+          if (path.empty()) { all = false; break; }
+          place(int(ei), path, sa, sb);
+          for (int n : path) _S.assigned[n] = 1;
+          full.insert(full.end(), path.begin() + (full.empty() ? 0 : 1), path.end());
+        }
+        if (!all) { ++_S.edges_failed; continue; }
+        _S.edge_nodes[ei] = full;
+        ++_S.edges_matched;
+      }
+    }
+  }
+  _S.seconds_edges = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace hexcut

@@ -1,0 +1,102 @@
+#pragma once
+/// \file FaceMatching.hh
+/// Stage 2c: the quads of the cut surface Q, split into regions by the matched curves, each get
+/// a tool patch; their free nodes are projected onto it and then smoothed on it (Laplacian,
+/// re-projected), as the paper does after its advancing front.
+///
+/// FaceMatcher concept: `void match(const Mesh&, const CutSurface&, const Nages&, const Kernel&,
+/// const std::vector<int>& tool_face_patch, double h, MatchState&) const`.
+#include <hexcut/Cut/Matching.hh>
+#include <chrono>
+#include <map>
+
+namespace hexcut {
+
+template <class Weights = DefaultWeights>
+class RegionFaceMatcherT {
+public:
+  RegionFaceMatcherT() = default;
+  explicit RegionFaceMatcherT(const Weights& _w) : w_(_w) {}
+  int smoothing_iterations = 8;
+
+  template <class Mesh, class Kernel>
+  void match(const Mesh& _m, const CutSurface& _Q, const Nages& _N, const Kernel& _K,
+             const std::vector<int>& _tool_face_patch, double _h, MatchState& _S) const {
+    auto t0 = std::chrono::steady_clock::now();
+    (void)_N;
+    (void)_h;
+    // edges on a matched curve separate regions
+    std::vector<unsigned char> cut(_Q.edges.size(), 0);
+    for (std::size_t e = 0; e < _Q.edges.size(); ++e) {
+      if (_Q.is_rim_edge(int(e))) { cut[e] = 1; continue; }
+      if (_S.curve_edge[e]) cut[e] = 1;
+    }
+    std::vector<int> region(_Q.quads.size(), -1);
+    int nr = 0;
+    for (std::size_t q0 = 0; q0 < _Q.quads.size(); ++q0) {
+      if (region[q0] >= 0) continue;
+      std::vector<int> stack{int(q0)};
+      region[q0] = nr;
+      while (!stack.empty()) {
+        int q = stack.back();
+        stack.pop_back();
+        for (int e : _Q.quad_edges[q]) {
+          if (cut[e]) continue;
+          for (int o : _Q.edge_quads[e]) if (region[o] < 0) { region[o] = nr; stack.push_back(o); }
+        }
+      }
+      ++nr;
+    }
+    // each region takes the tool patch nearest to most of its area
+    std::vector<std::map<int, double>> votes(nr);
+    for (std::size_t q = 0; q < _Q.quads.size(); ++q) {
+      Vec3 c(0, 0, 0);
+      for (auto v : _Q.quads[q]) c += _m.point(v) / 4.0;
+      auto cl = _K.closest(c);
+      int p = cl.face >= 0 ? _tool_face_patch[cl.face] : -1;
+      const auto& qv = _Q.quads[q];
+      double area = 0.5 * (_m.point(qv[2]) - _m.point(qv[0])).cross(_m.point(qv[3]) - _m.point(qv[1])).norm();
+      votes[region[q]][p] += area + 1e-30;
+    }
+    std::vector<int> rpatch(nr, -1);
+    for (int r = 0; r < nr; ++r) {
+      double best = -1;
+      for (auto& [p, w] : votes[r]) if (w > best) { best = w; rpatch[r] = p; }
+    }
+    _S.quad_patch.assign(_Q.quads.size(), -1);
+    for (std::size_t q = 0; q < _Q.quads.size(); ++q) _S.quad_patch[q] = rpatch[region[q]];
+    _S.regions = std::size_t(nr);
+    // free nodes: project onto their region's patch, then smooth on it
+    std::vector<int> npatch(_Q.nodes.size(), -1);
+    for (std::size_t q = 0; q < _Q.quads.size(); ++q)
+      for (auto v : _Q.quads[q]) {
+        int n = _Q.node_index[v.idx()];
+        if (npatch[n] < 0) npatch[n] = _S.quad_patch[q];
+      }
+    std::vector<int> free_nodes;
+    for (std::size_t n = 0; n < _Q.nodes.size(); ++n) {
+      if (_S.constraint[n].kind != NodeConstraint::ToolPatch) continue;
+      _S.constraint[n].id = npatch[n];
+      if (npatch[n] < 0) continue;
+      _S.target[n] = _K.closest_on_patch(_m.point(_Q.nodes[n]), npatch[n]).point;
+      free_nodes.push_back(int(n));
+    }
+    for (int it = 0; it < smoothing_iterations; ++it) {
+      for (int n : free_nodes) {
+        Vec3 avg(0, 0, 0);
+        int k = 0;
+        for (int e : _Q.node_edges[n]) { avg += _S.target[_Q.other(e, n)]; ++k; }
+        if (k == 0) continue;
+        _S.target[n] = _K.closest_on_patch(avg / double(k), npatch[n]).point;
+      }
+    }
+    _S.seconds_faces = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+
+private:
+  Weights w_{};
+};
+
+using RegionFaceMatcher = RegionFaceMatcherT<DefaultWeights>;
+
+} // namespace hexcut

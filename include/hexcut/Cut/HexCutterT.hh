@@ -1,0 +1,207 @@
+#pragma once
+/// \file HexCutterT.hh
+/// \class HexCutterT HexCutterT.hh <hexcut/Cut/HexCutterT.hh>
+/// The whole cut, mesh minus tool, as the paper's pipeline: NAGES -> cell classification ->
+/// point, edge and face matching -> pillowing -> deletion -> constrained smoothing. One stage
+/// per header; each reports its time and counts into the CutReport.
+///
+/// \tparam Mesh   a HexMeshT
+/// \tparam Traits a policy bundle (see CutTraits.hh): Kernel<ToolMesh>, PathFinder<Weights>,
+///                FaceMatcher<Weights>, Quality, Weights.
+#include <hexcut/Cut/CellDeletion.hh>
+#include <hexcut/Cut/CutReport.hh>
+#include <hexcut/Cut/CutSurface.hh>
+#include <hexcut/Cut/CutTraits.hh>
+#include <hexcut/Cut/EdgeMatching.hh>
+#include <hexcut/Cut/FaceMatching.hh>
+#include <hexcut/Cut/Nages.hh>
+#include <hexcut/Cut/Pillowing.hh>
+#include <hexcut/Cut/PointMatching.hh>
+#include <hexcut/Cut/Smoothing.hh>
+#include <functional>
+#include <memory>
+
+namespace hexcut {
+
+/// Run-time knobs of a cut.
+struct CutOptions {
+  double feature_angle_deg = 30.0;  ///< dihedral angle above which an edge is sharp (tool and mesh)
+  PillowMode pillow = PillowMode::Auto;
+  int smoothing_rings = 3;          ///< nodes within this many edges of the cut may move
+  SmoothingOptions smoothing;
+  bool stop_after_nages = false;
+  /// Called at the start of each stage (progress lines on the command line).
+  std::function<void(const std::string&)> on_stage;
+};
+
+template <class Mesh = HexMesh, class Traits = void>
+class HexCutterT {
+  static_assert(!std::is_void_v<Traits>, "HexCutterT: give a traits bundle, e.g. hexcut::DefaultCutTraits");
+
+public:
+  using Kernel = typename Traits::template Kernel<ToolMesh>;
+  using Weights = typename Traits::Weights;
+  using PathFinder = typename Traits::template PathFinder<Weights>;
+  using FaceMatcher = typename Traits::template FaceMatcher<Weights>;
+  using Quality = typename Traits::Quality;
+
+  explicit HexCutterT(Weights _w = {}, CutOptions _o = {}) : weights_(_w), opt_(std::move(_o)) {}
+  CutOptions& options() { return opt_; }
+  const Weights& weights() const { return weights_; }
+  const Nages& nages() const { return nages_; }
+  const CutReport& report() const { return report_; }
+
+  /// Cuts `_m` (with its topology built) by the closed tool surface, in place. Throws Error when
+  /// the tool swallows the mesh. A tool that misses leaves the mesh as it was (report().unchanged).
+  const CutReport& cut(Mesh& _m, const ToolMesh& _tool);
+
+private:
+  template <class F>
+  auto timed(const std::string& _name, F&& _f) {
+    if (opt_.on_stage) opt_.on_stage(_name);
+    auto t0 = std::chrono::steady_clock::now();
+    auto& st = report_.stage(_name);
+    if constexpr (std::is_void_v<decltype(_f(st))>) {
+      _f(st);
+      st.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    } else {
+      auto r = _f(st);
+      st.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      return r;
+    }
+  }
+  static QualityStats mesh_quality(const Mesh& _m, std::vector<double>* _values = nullptr) {
+    std::vector<double> v;
+    v.reserve(_m.n_cells());
+    for (CellHandle c : _m.cells()) v.push_back(Quality::evaluate(_m.cell_points(c)));
+    auto s = quality_stats_from_values(v);
+    if (_values) _values->swap(v);
+    return s;
+  }
+
+  Weights weights_;
+  CutOptions opt_;
+  Nages nages_;
+  CutReport report_;
+};
+
+/// A cutter with the default policies: `hexcut::HexCutter<> cutter; cutter.cut(mesh, tool);`
+template <class Mesh, class Traits>
+const CutReport& HexCutterT<Mesh, Traits>::cut(Mesh& _m, const ToolMesh& _tool) {
+  auto t_all = std::chrono::steady_clock::now();
+  report_ = CutReport{};
+  report_.n_hex_in = _m.n_cells();
+  report_.n_nodes_in = _m.n_vertices();
+
+  // ---- setup: tool features, kernels, the input boundary ----
+  FeatureGraph fg;
+  std::unique_ptr<Kernel> tk, bk;
+  BoundaryModelT<Mesh> bm;
+  timed("setup", [&](StageReport& st) {
+    fg = build_feature_graph(_tool, opt_.feature_angle_deg);
+    tk = std::make_unique<Kernel>(_tool);
+    tk->set_patches(fg.face_patch, fg.n_patches);
+    bm = build_boundary_model(_m, opt_.feature_angle_deg);
+    bk = std::make_unique<Kernel>(bm.surface);
+    bk->set_patches(bm.surface_face_patch, bm.n_patches);
+    report_.h = bm.h;
+    st.counts = {{"tool_feature_curves", double(fg.curves.size())}, {"tool_corners", double(fg.corners.size())},
+                 {"mesh_boundary_patches", double(bm.n_patches)}, {"mesh_sharp_curves", double(bm.sharp_curves.size())}};
+  });
+  report_.quality_in = mesh_quality(_m);
+
+  // ---- stage 1: NAGES ----
+  timed("nages", [&](StageReport& st) {
+    nages_ = compute_nages(_m, bm, _tool, fg, *tk, *bk);
+    report_.nages_gp = nages_.count(NagesKind::gp);
+    report_.nages_ip = nages_.count(NagesKind::ip);
+    report_.nages_ge = nages_.count(NagesKind::ge);
+    report_.nages_il = nages_.count(NagesKind::il);
+    report_.nages_f = nages_.count(NagesKind::f);
+    st.counts = {{"gp", double(report_.nages_gp)}, {"ip", double(report_.nages_ip)}, {"ge", double(report_.nages_ge)},
+                 {"il", double(report_.nages_il)}, {"f", double(report_.nages_f)}};
+  });
+  auto finish = [&] {
+    report_.n_hex_out = _m.n_cells();
+    report_.n_nodes_out = _m.n_vertices();
+    std::vector<double> vals;
+    report_.quality = mesh_quality(_m, &vals);
+    report_.histogram = histogram(vals, 10, -1.0, 1.0);
+    std::vector<int> idx(vals.size());
+    for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = int(i);
+    std::size_t k = std::min<std::size_t>(5, idx.size());
+    std::partial_sort(idx.begin(), idx.begin() + k, idx.end(), [&](int a, int b) { return vals[a] < vals[b]; });
+    for (std::size_t i = 0; i < k; ++i) { report_.worst_cells.push_back(idx[i]); report_.worst_values.push_back(vals[idx[i]]); }
+    report_.seconds_total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_all).count();
+    return std::cref(report_);
+  };
+  if (opt_.stop_after_nages) return finish();
+
+  // ---- stage 3 (decided first): which hexes lie inside the tool ----
+  auto inside = [&](const Vec3& p) { return tk->inside(p); };
+  CellDeletionResult del = timed("classify", [&](StageReport& st) {
+    auto r = classify_cells(_m, inside);
+    st.counts = {{"inside", double(r.n_inside)}, {"restored", double(r.n_restored)}};
+    return r;
+  });
+  std::size_t n_removed = 0;
+  for (auto r : del.remove) n_removed += r;
+  if (_m.n_cells() > 0 && n_removed == _m.n_cells())
+    throw Error("the tool swallows the whole mesh: all " + std::to_string(_m.n_cells()) + " hexes lie inside it");
+  CutSurface Q = build_cut_surface(_m, bm, del.remove, inside);
+  if (Q.empty()) {
+    report_.unchanged = true;
+    report_.notice = nages_.empty() ? "the tool misses the mesh; the mesh is unchanged"
+                                    : "the tool only touches the mesh; the mesh is unchanged";
+    return finish();
+  }
+
+  // ---- stage 2: matching (points, edges, faces) ----
+  MatchState S;
+  timed("match_points", [&](StageReport& st) {
+    match_points(_m, bm, nages_, Q, del.remove, S);
+    st.counts = {{"matched", double(S.points_matched)}, {"points", double(nages_.points.size())}};
+  });
+  timed("match_edges", [&](StageReport& st) {
+    PathFinder finder(weights_);
+    match_edges(_m, bm, nages_, Q, finder, S);
+    st.counts = {{"matched", double(S.edges_matched)}, {"failed", double(S.edges_failed)}};
+  });
+  timed("match_faces", [&](StageReport& st) {
+    FaceMatcher fm(weights_);
+    fm.match(_m, Q, nages_, *tk, fg.face_patch, bm.h, S);
+    st.counts = {{"regions", double(S.regions)}, {"quads", double(Q.quads.size())}};
+  });
+
+  // ---- stage 4: pillow, then delete ----
+  PillowResult P = timed("pillow", [&](StageReport& st) {
+    auto r = pillow(_m, bm, *bk, Q, S, del.remove, opt_.pillow, opt_.smoothing_rings);
+    st.counts = {{"new_hexes", double(r.n_new_hexes)}, {"new_nodes", double(r.n_new_nodes)}};
+    return r;
+  });
+  timed("delete", [&](StageReport& st) {
+    auto vmap = delete_marked_cells(_m, del.remove);
+    std::vector<NodeConstraint> c(_m.n_vertices());
+    std::vector<unsigned char> a(_m.n_vertices(), 0);
+    for (std::size_t v = 0; v < vmap.size(); ++v)
+      if (vmap[v] >= 0) { c[vmap[v]] = P.constraint[v]; a[vmap[v]] = P.active[v]; }
+    P.constraint.swap(c);
+    P.active.swap(a);
+    st.counts = {{"deleted", double(n_removed)}};
+    st.has_quality = true;
+    st.quality = mesh_quality(_m);
+  });
+
+  // ---- stage 5: constrained smoothing of the changed region ----
+  timed("smooth", [&](StageReport& st) {
+    ConstrainedSmootherT<Mesh, Kernel, Kernel, Quality> sm(_m, bm, nages_, *tk, *bk, P.constraint, P.active);
+    auto r = sm.run(opt_.smoothing);
+    st.counts = {{"active_nodes", double(r.n_active)}, {"sweeps", double(r.sweeps)}, {"moves", double(r.moves)},
+                 {"min_before", r.min_before}, {"min_after", r.min_after}};
+    st.has_quality = true;
+    st.quality = mesh_quality(_m);
+  });
+  return finish();
+}
+
+}  // namespace hexcut

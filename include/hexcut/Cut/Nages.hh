@@ -1,0 +1,315 @@
+#pragma once
+/// \file Nages.hh
+/// Stage 1 of the paper: the newly added geometry entities (NAGES) of "mesh minus tool",
+/// computed before any node moves.
+///  - points: gp = tool corners inside the mesh; ip = where tool feature edges leave the mesh and
+///    where intersection lines meet (a mesh sharp edge crossing a tool face, a tool feature edge
+///    crossing the mesh boundary);
+///  - edges: ge = tool feature edges inside the mesh; il = tool surface x mesh boundary, chained
+///    and split wherever the tool patch or the mesh patch on either side changes (junctions);
+///  - faces: the tool patches that reach inside the mesh, minus those lying on the mesh boundary.
+/// Every point records the mesh element it came from, for point matching.
+#include <hexcut/Cut/BoundaryModel.hh>
+#include <hexcut/Cut/Curve.hh>
+#include <hexcut/Tool/FeatureGraph.hh>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <unordered_map>
+
+namespace hexcut {
+
+enum class NagesKind : int { gp = 0, ip = 1, ge = 2, il = 3, f = 4 };
+
+/// Where a NAGES entity came from in the input mesh.
+struct MeshSource {
+  enum Type : unsigned char { None, Node, Edge, Face, Cell } type = None;
+  int id = -1;  ///< vertex, edge, face or cell handle index
+};
+
+struct NagesPoint {
+  Vec3 p;
+  NagesKind kind = NagesKind::ip;
+  MeshSource source;
+  int mesh_curve = -1;  ///< the mesh sharp curve it lies on (a mesh edge crossing a tool face), or -1
+  int tool_vertex = -1; ///< the tool corner (gp), or -1
+};
+
+struct NagesEdge {
+  Curve curve;
+  NagesKind kind = NagesKind::il;
+  int p0 = -1, p1 = -1;    ///< end points (indices into points); -1 on a closed curve
+  int tool_patch = -1;     ///< il: the tool patch it bounds
+  int mesh_patch = -1;     ///< il: the mesh boundary patch it lies on
+  std::array<int, 2> side_patches{-1, -1};  ///< ge: the tool patches on its two sides
+};
+
+struct NagesFace {
+  int tool_patch = -1;
+  std::vector<int> tool_faces;  ///< tool triangles of the patch with their centroid inside the mesh
+};
+
+struct Nages {
+  std::vector<NagesPoint> points;
+  std::vector<NagesEdge> edges;
+  std::vector<NagesFace> faces;
+  std::vector<int> excluded_patches;  ///< tool patches lying on the mesh boundary
+  double seconds = 0.0;
+  std::size_t count(NagesKind k) const {
+    std::size_t n = 0;
+    for (auto& p : points) n += p.kind == k;
+    for (auto& e : edges) n += e.kind == k;
+    if (k == NagesKind::f) n = faces.size();
+    return n;
+  }
+  bool empty() const { return points.empty() && edges.empty() && faces.empty(); }
+};
+
+namespace detail {
+
+/// Merges points closer than a tolerance (hash grid), so segments computed in different
+/// triangles join into chains.
+class PointWelder {
+public:
+  explicit PointWelder(double _tol) : tol_(_tol) {}
+  int add(const Vec3& _p) {
+    auto key = cell(_p);
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz) {
+          auto it = grid_.find(pack(key[0] + dx, key[1] + dy, key[2] + dz));
+          if (it == grid_.end()) continue;
+          for (int i : it->second) if ((pts_[i] - _p).norm() <= tol_) return i;
+        }
+    pts_.push_back(_p);
+    grid_[pack(key[0], key[1], key[2])].push_back(int(pts_.size()) - 1);
+    return int(pts_.size()) - 1;
+  }
+  const std::vector<Vec3>& points() const { return pts_; }
+
+private:
+  std::array<long long, 3> cell(const Vec3& _p) const {
+    return {(long long)std::floor(_p.x() / tol_), (long long)std::floor(_p.y() / tol_), (long long)std::floor(_p.z() / tol_)};
+  }
+  static std::uint64_t pack(long long a, long long b, long long c) {
+    return (std::uint64_t(a & 0x1FFFFF) << 42) | (std::uint64_t(b & 0x1FFFFF) << 21) | std::uint64_t(c & 0x1FFFFF);
+  }
+  double tol_;
+  std::vector<Vec3> pts_;
+  std::unordered_map<std::uint64_t, std::vector<int>> grid_;
+};
+
+inline double point_segment_distance(const Vec3& p, const Vec3& a, const Vec3& b) {
+  Vec3 d = b - a;
+  double l2 = d.squaredNorm();
+  double t = l2 > 0 ? std::clamp((p - a).dot(d) / l2, 0.0, 1.0) : 0.0;
+  return (a + t * d - p).norm();
+}
+
+}  // namespace detail
+
+/// Computes the NAGES. `_tool_kernel` answers queries on the tool (patches set from `_fg`),
+/// `_mesh_kernel` on the mesh boundary surface `_bm.surface`.
+template <class Mesh, class ToolKernel, class MeshKernel>
+Nages compute_nages(const Mesh& _m, const BoundaryModelT<Mesh>& _bm, const ToolMesh& _tool, const FeatureGraph& _fg,
+                    const ToolKernel& _tool_kernel, const MeshKernel& _mesh_kernel) {
+  auto t0 = std::chrono::steady_clock::now();
+  Nages N;
+  const double h = _bm.h;
+  const double tol = 1e-7 * h;
+  detail::PointWelder points(1e-6 * h);
+  auto add_point = [&](const NagesPoint& np) {
+    std::size_t before = points.points().size();
+    int i = points.add(np.p);
+    if (std::size_t(i) == before) N.points.push_back(np);
+    else if (np.kind == NagesKind::gp) N.points[i].kind = NagesKind::gp, N.points[i].tool_vertex = np.tool_vertex;
+    return i;
+  };
+  auto tool_patch_at = [&](const Vec3& p) {
+    auto c = _tool_kernel.closest(p);
+    return c.face >= 0 ? _fg.face_patch[c.face] : -1;
+  };
+  auto on_mesh_sharp_curve = [&](const Vec3& p, int bface) {
+    auto fv = _m.face_vertices(_bm.bfaces[bface]);
+    for (int i = 0; i < 4; ++i) {
+      EdgeHandle e = _m.find_edge(fv[i], fv[(i + 1) % 4]);
+      if (!_bm.edge_sharp[e.idx()]) continue;
+      if (detail::point_segment_distance(p, _m.point(fv[i]), _m.point(fv[(i + 1) % 4])) <= 10 * tol) {
+        for (VertexHandle v : {fv[i], fv[(i + 1) % 4]})
+          if (_bm.vertex_constraint[v.idx()].kind == NodeConstraint::MeshCurve) return _bm.vertex_constraint[v.idx()].id;
+        return -2;  // on a sharp edge between two corners: no curve id, still a junction
+      }
+    }
+    return -1;
+  };
+
+  // ---- il: tool surface x mesh boundary triangles ----
+  struct Seg { int a, b; int tool_patch, mesh_patch, bface; };
+  std::vector<Seg> segs;
+  detail::PointWelder welder(tol * 10);
+  std::vector<int> weld_bface;  // a boundary face of each welded vertex
+  auto weld = [&](const Vec3& p, int bf) {
+    int i = welder.add(p);
+    if (std::size_t(i) >= weld_bface.size()) weld_bface.push_back(bf);
+    return i;
+  };
+  for (std::size_t bi = 0; bi < _bm.bfaces.size(); ++bi) {
+    auto fv = _m.face_vertices(_bm.bfaces[bi]);
+    Vec3 lo = _m.point(fv[0]), hi = lo;
+    for (auto v : fv) { lo = lo.cwiseMin(_m.point(v)); hi = hi.cwiseMax(_m.point(v)); }
+    if (!_tool_kernel.do_intersect_box(lo, hi)) continue;
+    for (auto tri : {std::array<int, 3>{0, 1, 2}, std::array<int, 3>{0, 2, 3}}) {
+      auto cuts = _tool_kernel.triangle_intersection(_m.point(fv[tri[0]]), _m.point(fv[tri[1]]), _m.point(fv[tri[2]]));
+      for (auto& [p, q] : cuts) {
+        if ((p - q).norm() <= tol) continue;
+        int a = weld(p, int(bi)), b = weld(q, int(bi));
+        if (a == b) continue;
+        segs.push_back({std::min(a, b), std::max(a, b), tool_patch_at(0.5 * (p + q)), _bm.patch[bi], int(bi)});
+      }
+    }
+  }
+  std::sort(segs.begin(), segs.end(), [](const Seg& x, const Seg& y) { return std::tie(x.a, x.b) < std::tie(y.a, y.b); });
+  segs.erase(std::unique(segs.begin(), segs.end(), [](const Seg& x, const Seg& y) { return x.a == y.a && x.b == y.b; }), segs.end());
+  const auto& wp = welder.points();
+  std::vector<std::vector<int>> adj(wp.size());
+  for (std::size_t s = 0; s < segs.size(); ++s) { adj[segs[s].a].push_back(int(s)); adj[segs[s].b].push_back(int(s)); }
+  auto label_of = [&](int s) { return std::make_pair(segs[s].tool_patch, segs[s].mesh_patch); };
+  std::vector<unsigned char> junction(wp.size(), 0);
+  std::vector<int> junction_curve(wp.size(), -1);
+  for (std::size_t v = 0; v < wp.size(); ++v) {
+    if (adj[v].empty()) continue;
+    bool j = adj[v].size() != 2 || label_of(adj[v][0]) != label_of(adj[v][1]);
+    int mc = on_mesh_sharp_curve(wp[v], weld_bface[v]);
+    if (mc != -1 && adj[v].size() == 2 && segs[adj[v][0]].mesh_patch != segs[adj[v][1]].mesh_patch) j = true;
+    if (j) { junction[v] = 1; junction_curve[v] = mc >= 0 ? mc : -1; }
+  }
+  std::vector<unsigned char> seg_used(segs.size(), 0);
+  auto junction_point = [&](int v) {
+    NagesPoint np;
+    np.p = wp[v];
+    np.kind = NagesKind::ip;
+    np.source = {MeshSource::Face, _bm.bfaces[weld_bface[v]].idx()};
+    np.mesh_curve = junction_curve[v];
+    return add_point(np);
+  };
+  auto trace_chain = [&](int start, int s0) {
+    std::vector<Vec3> pts{wp[start]};
+    int v = start, s = s0;
+    NagesEdge e;
+    e.kind = NagesKind::il;
+    e.tool_patch = segs[s0].tool_patch;
+    e.mesh_patch = segs[s0].mesh_patch;
+    while (true) {
+      seg_used[s] = 1;
+      v = segs[s].a == v ? segs[s].b : segs[s].a;
+      pts.push_back(wp[v]);
+      if (junction[v] || v == start) break;
+      int nxt = -1;
+      for (int t : adj[v]) if (!seg_used[t]) { nxt = t; break; }
+      if (nxt < 0) break;
+      s = nxt;
+    }
+    bool closed = v == start && !junction[start];
+    if (closed) pts.pop_back();
+    e.curve = Curve(pts, closed);
+    if (!closed) { e.p0 = junction[start] ? junction_point(start) : -1; e.p1 = junction[v] ? junction_point(v) : -1; }
+    N.edges.push_back(std::move(e));
+  };
+  for (std::size_t v = 0; v < wp.size(); ++v)
+    if (junction[v]) for (int s : adj[v]) if (!seg_used[s]) trace_chain(int(v), s);
+  for (std::size_t s = 0; s < segs.size(); ++s)
+    if (!seg_used[s]) { junction[segs[s].a] = 0; trace_chain(segs[s].a, int(s)); }
+
+  // ---- ge: tool feature curves clipped to the mesh ----
+  auto inside_mesh = [&](const Vec3& p) { return _mesh_kernel.side(p) <= 0; };
+  for (std::size_t ci = 0; ci < _fg.curves.size(); ++ci) {
+    const auto& fc = _fg.curves[ci];
+    std::vector<Vec3> poly = fc.points;
+    if (fc.closed && !poly.empty()) poly.push_back(poly.front());
+    // split the polyline at every crossing with the mesh boundary
+    std::vector<std::pair<Vec3, bool>> pts;  // point, is a crossing
+    for (std::size_t i = 0; i + 1 < poly.size(); ++i) {
+      pts.emplace_back(poly[i], false);
+      for (auto& hit : _mesh_kernel.segment_hits(poly[i], poly[i + 1]))
+        if (hit.t > 1e-12 && hit.t < 1 - 1e-12) pts.emplace_back(hit.point, true);
+    }
+    if (!poly.empty()) pts.emplace_back(poly.back(), false);
+    std::vector<Vec3> run;
+    int run_start = -1;
+    auto end_point = [&](std::size_t i) -> int {
+      if (pts[i].second) {
+        NagesPoint np;
+        np.p = pts[i].first;
+        np.kind = NagesKind::ip;
+        auto c = _mesh_kernel.closest(np.p);
+        if (c.face >= 0) np.source = {MeshSource::Face, _bm.bfaces[_bm.surface_face_bface[c.face]].idx()};
+        return add_point(np);
+      }
+      return -1;  // a tool corner: added as gp below, found by welding
+    };
+    for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+      bool in = inside_mesh(0.5 * (pts[i].first + pts[i + 1].first));
+      if (in) {
+        if (run.empty()) { run.push_back(pts[i].first); run_start = int(i); }
+        run.push_back(pts[i + 1].first);
+      }
+      bool close_run = !run.empty() && (!in || i + 2 == pts.size());
+      if (close_run) {
+        std::size_t run_end = in ? i + 1 : i;
+        NagesEdge e;
+        e.kind = NagesKind::ge;
+        e.side_patches = {fc.patch[0], fc.patch[1]};
+        bool whole_loop = fc.closed && run_start == 0 && run_end + 1 == pts.size();
+        e.curve = Curve(whole_loop ? std::vector<Vec3>(run.begin(), run.end() - 1) : run, whole_loop);
+        if (!whole_loop) {
+          e.p0 = end_point(std::size_t(run_start));
+          e.p1 = end_point(run_end);
+          if (e.p0 < 0) { NagesPoint np; np.p = run.front(); np.kind = NagesKind::gp; e.p0 = add_point(np); }
+          if (e.p1 < 0) { NagesPoint np; np.p = run.back(); np.kind = NagesKind::gp; e.p1 = add_point(np); }
+        }
+        N.edges.push_back(std::move(e));
+        run.clear();
+      }
+    }
+  }
+  // ---- gp: tool corners inside the mesh (also those on no ge piece) ----
+  for (int c : _fg.corners) {
+    auto p = _tool.point(ToolMesh::VertexHandle(c));
+    Vec3 q(p[0], p[1], p[2]);
+    if (!inside_mesh(q)) continue;
+    NagesPoint np;
+    np.p = q;
+    np.kind = NagesKind::gp;
+    np.tool_vertex = c;
+    np.source = {MeshSource::Cell, -1};
+    add_point(np);
+  }
+  // ---- f: tool patches reaching inside, minus those on the mesh boundary ----
+  std::vector<std::vector<int>> patch_faces(_fg.n_patches);
+  for (auto fh : _tool.faces()) {
+    Vec3 c(0, 0, 0);
+    for (auto v : _tool.fv_range(fh)) c += to_vec3(_tool.point(v)) / 3.0;
+    if (inside_mesh(c)) patch_faces[_fg.face_patch[fh.idx()]].push_back(fh.idx());
+  }
+  std::vector<unsigned char> touched(_fg.n_patches, 0);
+  for (auto& e : N.edges) {
+    if (e.kind == NagesKind::il && e.tool_patch >= 0) touched[e.tool_patch] = 1;
+    for (int p : e.side_patches) if (p >= 0) touched[p] = 1;
+  }
+  for (int p = 0; p < _fg.n_patches; ++p) {
+    if (!touched[p] && patch_faces[p].empty()) continue;
+    // a patch whose inside part lies on the mesh boundary adds no new boundary
+    bool on_boundary = !patch_faces[p].empty();
+    for (int f : patch_faces[p]) {
+      Vec3 c(0, 0, 0);
+      for (auto v : _tool.fv_range(ToolMesh::FaceHandle(f))) c += to_vec3(_tool.point(v)) / 3.0;
+      if (_mesh_kernel.closest(c).sq_dist > 1e-12 * h * h) { on_boundary = false; break; }
+    }
+    if (on_boundary) { N.excluded_patches.push_back(p); continue; }
+    N.faces.push_back(NagesFace{p, patch_faces[p]});
+  }
+  N.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return N;
+}
+
+}  // namespace hexcut

@@ -1,0 +1,89 @@
+#pragma once
+/// \file PointMatching.hh
+/// Stage 2a: each NAGES point gets a node of the cut surface Q. Candidates are the Q nodes near
+/// its source element: rim nodes for points on the mesh boundary (and, for a point on a mesh
+/// sharp edge, only rim nodes on that sharp curve), inner Q nodes for tool corners. Among them
+/// the paper picks the node whose worst adjacent scaled Jacobian after the move is best (hexes
+/// to be deleted do not count); distance breaks ties. A node serves one point only.
+#include <hexcut/Cut/Matching.hh>
+#include <hexcut/Quality/ScaledJacobian.hh>
+#include <chrono>
+
+namespace hexcut {
+
+namespace detail {
+template <class Mesh>
+double worst_sj_if_moved(Mesh& _m, VertexHandle _v, const Vec3& _to, const std::vector<unsigned char>& _remove) {
+  Vec3 keep = _m.point(_v);
+  _m.set_point(_v, _to);
+  double worst = 1.0;
+  for (CellHandle c : _m.vertex_cells(_v)) {
+    if (_remove[c.idx()]) continue;
+    double q = ScaledJacobian::evaluate(_m.cell_points(c));
+    if (q > 1e29) q = -1.0;  // a collapsed edge is the worst case, not a perfect hex
+    worst = std::min(worst, q);
+  }
+  _m.set_point(_v, keep);
+  return worst;
+}
+}  // namespace detail
+
+template <class Mesh>
+void match_points(Mesh& _m, const BoundaryModelT<Mesh>& _bm, const Nages& _N, const CutSurface& _Q,
+                  const std::vector<unsigned char>& _remove, MatchState& _S) {
+  auto t0 = std::chrono::steady_clock::now();
+  const double h = _bm.h;
+  _S.target.resize(_Q.nodes.size());
+  for (std::size_t i = 0; i < _Q.nodes.size(); ++i) _S.target[i] = _m.point(_Q.nodes[i]);
+  _S.constraint.assign(_Q.nodes.size(), NodeConstraint{NodeConstraint::ToolPatch, -1, 0});
+  _S.assigned.assign(_Q.nodes.size(), 0);
+  _S.point_node.assign(_N.points.size(), -1);
+  // Points in a fixed order: boundary points first (they also anchor the curves), then corners.
+  std::vector<int> order;
+  for (std::size_t p = 0; p < _N.points.size(); ++p) if (_N.points[p].kind != NagesKind::gp) order.push_back(int(p));
+  for (std::size_t p = 0; p < _N.points.size(); ++p) if (_N.points[p].kind == NagesKind::gp) order.push_back(int(p));
+  for (int p : order) {
+    const NagesPoint& np = _N.points[p];
+    bool on_boundary = np.kind != NagesKind::gp;
+    struct Cand { int node; double worst, dist; };
+    std::vector<Cand> cands;
+    for (std::size_t i = 0; i < _Q.nodes.size(); ++i) {
+      if (_S.assigned[i]) continue;
+      if (bool(_Q.rim_node[i]) != on_boundary) continue;
+      double d = (_m.point(_Q.nodes[i]) - np.p).norm();
+      if (d > 1.5 * h) continue;
+      if (np.mesh_curve >= 0) {
+        const auto& c = _bm.vertex_constraint[_Q.nodes[i].idx()];
+        if (!(c.kind == NodeConstraint::MeshCurve && c.id == np.mesh_curve)) continue;
+      }
+      cands.push_back({int(i), 0.0, d});
+    }
+    if (cands.empty()) {  // widen: nearest suitable node at any distance
+      double best = 1e300;
+      int bi = -1;
+      for (std::size_t i = 0; i < _Q.nodes.size(); ++i) {
+        if (_S.assigned[i] || bool(_Q.rim_node[i]) != on_boundary) continue;
+        double d = (_m.point(_Q.nodes[i]) - np.p).norm();
+        if (d < best) { best = d; bi = int(i); }
+      }
+      if (bi < 0 || best > 3 * h) continue;
+      cands.push_back({bi, 0.0, best});
+    }
+    // The paper's rule: best worst-adjacent quality after the move, among the nearest few.
+    std::sort(cands.begin(), cands.end(), [](const Cand& a, const Cand& b) { return a.dist < b.dist; });
+    if (cands.size() > 4) cands.resize(4);
+    for (auto& c : cands) c.worst = detail::worst_sj_if_moved(_m, _Q.nodes[c.node], np.p, _remove);
+    // prefer the nearest unless another is clearly better in quality
+    const Cand* pick = &cands[0];
+    for (auto& c : cands)
+      if (c.worst > pick->worst + 0.25 && c.dist < pick->dist + 0.5 * h) pick = &c;
+    _S.point_node[p] = pick->node;
+    _S.assigned[pick->node] = 1;
+    _S.target[pick->node] = np.p;
+    _S.constraint[pick->node] = NodeConstraint{NodeConstraint::Fixed, p, 0};
+    ++_S.points_matched;
+  }
+  _S.seconds_points = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace hexcut

@@ -1,0 +1,158 @@
+#pragma once
+/// \file Smoothing.hh
+/// Stage 5: constrained smoothing and quality optimisation of the region the cut changed.
+/// Each active node moves only along what it is bound to (fixed at NAGES points and mesh
+/// corners, sliding along its curve, on its tool patch or input boundary patch, free inside).
+/// A move is accepted only if the worst scaled Jacobian of the node's hexes does not drop, so the
+/// mesh minimum never decreases and an inverted hex can only get better. First a smart
+/// Laplacian, then a pattern search that maximises the local minimum (untangling included).
+/// Nodes outside the active region are never written, so they keep their exact coordinates.
+#include <hexcut/Cut/BoundaryModel.hh>
+#include <hexcut/Cut/Nages.hh>
+#include <hexcut/Quality/ScaledJacobian.hh>
+#include <chrono>
+
+namespace hexcut {
+
+struct SmoothingOptions {
+  int max_sweeps = 40;
+  double target_min = 0.6;   ///< pattern search runs on nodes whose local minimum is below this
+  double max_seconds = 20.0;
+};
+
+struct SmoothingResult {
+  int sweeps = 0;
+  std::size_t n_active = 0, moves = 0;
+  double min_before = 0, min_after = 0;
+  double seconds = 0;
+};
+
+template <class Mesh, class ToolKernel, class BKernel, class Quality = ScaledJacobian>
+class ConstrainedSmootherT {
+public:
+  ConstrainedSmootherT(Mesh& _m, const BoundaryModelT<Mesh>& _bm, const Nages& _N, const ToolKernel& _tk, const BKernel& _bk,
+                       std::vector<NodeConstraint>& _c, const std::vector<unsigned char>& _active)
+      : m_(_m), bm_(_bm), N_(_N), tk_(_tk), bk_(_bk), c_(_c), active_(_active) {}
+
+  /// Puts p on node v's entity (and updates the curve parameter hint in `_c`).
+  Vec3 project(int _v, const Vec3& _p, NodeConstraint& _c) const {
+    const double win = 3.0 * bm_.h;
+    switch (_c.kind) {
+      case NodeConstraint::Free: return _p;
+      case NodeConstraint::Fixed: return m_.point(VertexHandle(_v));
+      case NodeConstraint::ToolPatch: return _c.id >= 0 ? tk_.closest_on_patch(_p, _c.id).point : tk_.closest(_p).point;
+      case NodeConstraint::MeshPatch: return bk_.closest_on_patch(_p, _c.id).point;
+      case NodeConstraint::ToolCurve: {
+        auto pr = N_.edges[_c.id].curve.project_near(_p, _c.s, win);
+        _c.s = pr.s;
+        return pr.point;
+      }
+      case NodeConstraint::MeshCurve: {
+        auto pr = bm_.sharp_curves[_c.id].project_near(_p, _c.s, win);
+        _c.s = pr.s;
+        return pr.point;
+      }
+    }
+    return _p;
+  }
+
+  static double cell_quality(const std::array<Vec3, 8>& _p) {
+    double q = Quality::evaluate(_p);
+    return q > 1e29 ? -1.0 : q;  // a collapsed edge is worse than any valid hex
+  }
+  std::pair<double, double> local(VertexHandle _v) const {
+    double mn = 1e300, sum = 0;
+    for (CellHandle c : m_.vertex_cells(_v)) {
+      double q = cell_quality(m_.cell_points(c));
+      mn = std::min(mn, q);
+      sum += q;
+    }
+    return {mn, sum};
+  }
+
+  SmoothingResult run(const SmoothingOptions& _o = {}) {
+    auto t0 = std::chrono::steady_clock::now();
+    SmoothingResult R;
+    std::vector<int> nodes;
+    for (VertexHandle v : m_.vertices())
+      if (active_[v.idx()] && c_[v.idx()].kind != NodeConstraint::Fixed && !m_.vertex_cells(v).empty()) nodes.push_back(v.idx());
+    R.n_active = nodes.size();
+    R.min_before = global_min(nodes);
+    for (int sweep = 0; sweep < _o.max_sweeps; ++sweep) {
+      std::size_t moves = 0;
+      for (int v : nodes) moves += relax(v, sweep, _o);
+      R.sweeps = sweep + 1;
+      R.moves += moves;
+      if (moves == 0) break;
+      if (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > _o.max_seconds) break;
+    }
+    R.min_after = global_min(nodes);
+    R.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return R;
+  }
+
+private:
+  double global_min(const std::vector<int>& _nodes) const {
+    double mn = 1.0;
+    for (int v : _nodes) mn = std::min(mn, local(VertexHandle(v)).first);
+    return mn;
+  }
+  /// Tries a candidate position; keeps it if the local minimum does not drop and it improves.
+  bool try_move(int _v, const Vec3& _raw, std::pair<double, double>& _cur) {
+    VertexHandle vh(_v);
+    NodeConstraint c = c_[_v];
+    Vec3 p = project(_v, _raw, c);
+    if (!p.allFinite()) return false;
+    Vec3 old = m_.point(vh);
+    if ((p - old).squaredNorm() < 1e-24 * bm_.h * bm_.h) return false;
+    m_.set_point(vh, p);
+    auto nw = local(vh);
+    bool better = nw.first >= _cur.first - 1e-12 && (nw.first > _cur.first + 1e-9 || nw.second > _cur.second + 1e-9);
+    if (better) { _cur = nw; c_[_v] = c; return true; }
+    m_.set_point(vh, old);
+    return false;
+  }
+  std::size_t relax(int _v, int _sweep, const SmoothingOptions& _o) {
+    VertexHandle vh(_v);
+    auto cur = local(vh);
+    std::size_t moved = 0;
+    // smart Laplacian: towards the average of the edge neighbours, full and half step
+    Vec3 avg(0, 0, 0);
+    double len = 0;
+    int k = 0;
+    for (EdgeHandle e : m_.vertex_edges(vh)) {
+      Vec3 q = m_.point(m_.edge_other(e, vh));
+      avg += q;
+      len += (q - m_.point(vh)).norm();
+      ++k;
+    }
+    if (k == 0) return 0;
+    avg /= k;
+    len /= k;
+    Vec3 x = m_.point(vh);
+    if (try_move(_v, avg, cur)) ++moved;
+    else if (try_move(_v, 0.5 * (x + avg), cur)) ++moved;
+    if (cur.first >= _o.target_min && _sweep > 0) return moved;
+    // pattern search on the local minimum
+    double step = 0.25 * len;
+    static const Vec3 dirs[6] = {Vec3(1, 0, 0), Vec3(-1, 0, 0), Vec3(0, 1, 0), Vec3(0, -1, 0), Vec3(0, 0, 1), Vec3(0, 0, -1)};
+    for (int level = 0; level < 5; ++level) {
+      bool any = false;
+      for (const Vec3& d : dirs) {
+        if (try_move(_v, m_.point(vh) + step * d, cur)) { ++moved; any = true; }
+      }
+      if (!any) step *= 0.5;
+    }
+    return moved;
+  }
+
+  Mesh& m_;
+  const BoundaryModelT<Mesh>& bm_;
+  const Nages& N_;
+  const ToolKernel& tk_;
+  const BKernel& bk_;
+  std::vector<NodeConstraint>& c_;
+  const std::vector<unsigned char>& active_;
+};
+
+}  // namespace hexcut
