@@ -7,6 +7,7 @@
 /// FaceMatcher concept: `void match(const Mesh&, const CutSurface&, const Nages&, const Kernel&,
 /// const std::vector<int>& tool_face_patch, double h, MatchState&) const`.
 #include <hexcut/Cut/Matching.hh>
+#include <hexcut/Weights/Weights.hh>
 #include <chrono>
 #include <map>
 
