@@ -3,10 +3,12 @@
 /// read_tool(): load a tool surface (STL ascii/binary, OFF, OBJ, PLY) through OpenMesh::IO.
 ///
 /// The reader only rejects what makes a file unusable as data (missing, empty, truncated,
-/// unparsable, non-finite, no faces). Topological defects (open, non-manifold, degenerate,
-/// misoriented) are kept in the mesh so that check_tool() can name them precisely:
-/// faces OpenMesh cannot link are added on duplicated vertices (as OpenMesh itself does),
-/// faces with repeated vertices are kept as zero-area triangles on duplicated vertices.
+/// unparsable, non-finite, no faces). Topological defects (open, non-manifold, misoriented,
+/// zero-area) are kept in the mesh so that check_tool() can name them precisely: faces OpenMesh
+/// cannot link are added on duplicated vertices (as OpenMesh's own importer does, silently).
+/// Triangles with a repeated corner are dropped in every format (OpenMesh's STL reader does it
+/// before any importer sees them): they have no area, and their two edges a-b, b-a cancel, so
+/// dropping them changes neither volume nor topology. ReadToolInfo counts them.
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/IO/importer/ImporterT.hh>
 #include <OpenMesh/Core/IO/reader/OBJReader.hh>
@@ -29,7 +31,30 @@
 #include <vector>
 
 namespace hexcut {
+
+/// What read_tool() saw besides the mesh.
+struct ReadToolInfo {
+  std::string format;                 ///< "STL", "OFF", "OBJ" or "PLY"
+  bool binary = false;                ///< binary STL
+  std::size_t n_file_faces = 0;       ///< triangles (or polygons) in the file
+  std::size_t n_dropped_repeated = 0; ///< triangles with a repeated corner, dropped
+  std::size_t n_split_faces = 0;      ///< faces put on duplicated vertices (non-manifold input)
+};
+
 namespace detail {
+
+/// Number of "facet" keywords of an ASCII STL.
+inline std::size_t tool_count_facets(const std::string& _data) {
+  std::size_t n = 0;
+  std::istringstream in(_data);
+  std::string t;
+  while (in >> t)
+    if (t.size() == 5) {
+      std::transform(t.begin(), t.end(), t.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+      n += t == "facet";
+    }
+  return n;
+}
 
 /// The readers register themselves when their singletons are first touched. With a static
 /// OpenMesh nothing else touches them, so do it explicitly (harmless with a shared library).
@@ -42,13 +67,6 @@ inline void register_tool_readers() {
     return true;
   }();
   (void)done;
-}
-
-inline std::string fmt_point(const Vec3& _p) {
-  std::ostringstream s;
-  s.precision(9);
-  s << "(" << _p[0] << ", " << _p[1] << ", " << _p[2] << ")";
-  return s.str();
 }
 
 /// ImporterT that never drops a face and never prints: faces OpenMesh's add_face would reject
@@ -67,7 +85,8 @@ public:
   VHandle add_vertex() override { return record(Base::add_vertex()); }  // PLY: then set_point
 
   OpenMesh::FaceHandle add_face(const VHandles& _vh) override {
-    if (_vh.size() < 3) return OpenMesh::FaceHandle();
+    ++n_input;
+    if (_vh.size() < 3) { ++n_dropped; return OpenMesh::FaceHandle(); }
     for (auto v : _vh)
       if (!m_.is_valid_handle(v)) { ++n_invalid; return OpenMesh::FaceHandle(); }
     // Polygons (OBJ/OFF/PLY): fan triangulation, like TriMesh::add_face.
@@ -79,6 +98,8 @@ public:
     return first;
   }
 
+  std::size_t n_input = 0;     ///< faces handed over by the reader
+  std::size_t n_dropped = 0;   ///< triangles with a repeated corner (dropped)
   std::size_t n_invalid = 0;   ///< faces referring to a missing vertex (dropped)
   std::size_t n_split = 0;     ///< faces added on duplicated vertices
   std::vector<VHandle> file_vertices;                ///< vertices in file order
@@ -109,8 +130,8 @@ private:
   }
 
   OpenMesh::FaceHandle add_triangle(VHandle _a, VHandle _b, VHandle _c) {
-    const bool repeated = _a == _b || _b == _c || _a == _c;
-    if (!repeated && can_link(_a, _b, _c)) {
+    if (_a == _b || _b == _c || _a == _c) { ++n_dropped; return OpenMesh::FaceHandle(); }
+    if (can_link(_a, _b, _c)) {
       auto fh = m_.add_face(_a, _b, _c);
       if (fh.is_valid()) return fh;
     }
@@ -135,7 +156,7 @@ private:
   ToolMesh& m_;
 };
 
-inline std::string lower_ext(const std::string& _path) {
+inline std::string tool_lower_ext(const std::string& _path) {
   auto slash = _path.find_last_of("/\\");
   auto dot = _path.find_last_of('.');
   if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
@@ -144,13 +165,13 @@ inline std::string lower_ext(const std::string& _path) {
   return e;
 }
 
-inline std::uint32_t le_u32(const unsigned char* _b) {
+inline std::uint32_t tool_le_u32(const unsigned char* _b) {
   return std::uint32_t(_b[0]) | (std::uint32_t(_b[1]) << 8) | (std::uint32_t(_b[2]) << 16) |
          (std::uint32_t(_b[3]) << 24);
 }
 
-inline float le_f32(const unsigned char* _b) {
-  std::uint32_t u = le_u32(_b);
+inline float tool_le_f32(const unsigned char* _b) {
+  std::uint32_t u = tool_le_u32(_b);
   float f;
   std::memcpy(&f, &u, 4);
   return f;
@@ -165,7 +186,7 @@ inline bool precheck_stl(const std::string& _path, const std::string& _data) {
   while (i < size && std::isspace(b[i])) ++i;
   const bool says_solid = size - i >= 5 && _data.compare(i, 5, "solid") == 0;
   if (size >= 84) {
-    const std::uint64_t n = le_u32(b + 80);
+    const std::uint64_t n = tool_le_u32(b + 80);
     const std::uint64_t expect = 84 + 50 * n;
     // Some binary exporters write "solid" into the header: the size decides then.
     if (says_solid && expect != size) return false;
@@ -178,7 +199,7 @@ inline bool precheck_stl(const std::string& _path, const std::string& _data) {
     for (std::uint64_t t = 0; t < n; ++t) {
       const unsigned char* f = b + 84 + 50 * t + 12;  // skip the normal
       for (int k = 0; k < 9; ++k)
-        if (!std::isfinite(le_f32(f + 4 * k)))
+        if (!std::isfinite(tool_le_f32(f + 4 * k)))
           throw IoError(_path, "triangle " + std::to_string(t),
                         "non-finite coordinate (NaN or inf) in vertex " + std::to_string(k / 3));
     }
@@ -191,7 +212,7 @@ inline bool precheck_stl(const std::string& _path, const std::string& _data) {
 }
 
 /// Splits text into lines with their 1-based numbers; '#' starts a comment.
-inline std::vector<std::pair<int, std::vector<std::string>>> token_lines(const std::string& _data,
+inline std::vector<std::pair<int, std::vector<std::string>>> tool_token_lines(const std::string& _data,
                                                                         bool _comments) {
   std::vector<std::pair<int, std::vector<std::string>>> out;
   std::istringstream in(_data);
@@ -213,7 +234,7 @@ inline std::vector<std::pair<int, std::vector<std::string>>> token_lines(const s
 }
 
 /// Parses one coordinate in double precision (strtod accepts nan/inf: they are refused here).
-inline double parse_coord(const std::string& _path, int _line, const std::string& _tok) {
+inline double tool_parse_coord(const std::string& _path, int _line, const std::string& _tok) {
   char* end = nullptr;
   const double x = std::strtod(_tok.c_str(), &end);
   if (end == _tok.c_str() || *end != '\0')
@@ -227,7 +248,7 @@ inline double parse_coord(const std::string& _path, int _line, const std::string
 /// OFF vertices in double precision; validates the header (OpenMesh may allocate wildly on junk).
 inline std::vector<Vec3> parse_off_vertices(const std::string& _path, const std::string& _data,
                                             bool& _precise) {
-  auto lines = token_lines(_data, true);
+  auto lines = tool_token_lines(_data, true);
   _precise = false;
   if (lines.empty()) throw IoError(_path, "", "empty file (only comments or white space)");
   const std::string& head = lines[0].second[0];
@@ -267,8 +288,8 @@ inline std::vector<Vec3> parse_off_vertices(const std::string& _path, const std:
     const auto& l = lines[li + std::size_t(i)];
     if (l.second.size() < 3)
       throw IoError(_path, "line " + std::to_string(l.first), "vertex needs 3 coordinates");
-    p.emplace_back(parse_coord(_path, l.first, l.second[0]), parse_coord(_path, l.first, l.second[1]),
-                   parse_coord(_path, l.first, l.second[2]));
+    p.emplace_back(tool_parse_coord(_path, l.first, l.second[0]), tool_parse_coord(_path, l.first, l.second[1]),
+                   tool_parse_coord(_path, l.first, l.second[2]));
   }
   // Homogeneous/n-dimensional variants: OpenMesh converts them, we do not second-guess.
   _precise = head.find('4') == std::string::npos && head.find('n') == std::string::npos;
@@ -277,12 +298,12 @@ inline std::vector<Vec3> parse_off_vertices(const std::string& _path, const std:
 
 inline std::vector<Vec3> parse_obj_vertices(const std::string& _path, const std::string& _data) {
   std::vector<Vec3> p;
-  for (auto& l : token_lines(_data, true)) {
+  for (auto& l : tool_token_lines(_data, true)) {
     if (l.second[0] != "v") continue;
     if (l.second.size() < 4)
       throw IoError(_path, "line " + std::to_string(l.first), "vertex needs 3 coordinates");
-    p.emplace_back(parse_coord(_path, l.first, l.second[1]), parse_coord(_path, l.first, l.second[2]),
-                   parse_coord(_path, l.first, l.second[3]));
+    p.emplace_back(tool_parse_coord(_path, l.first, l.second[1]), tool_parse_coord(_path, l.first, l.second[2]),
+                   tool_parse_coord(_path, l.first, l.second[3]));
   }
   return p;
 }
@@ -290,7 +311,7 @@ inline std::vector<Vec3> parse_obj_vertices(const std::string& _path, const std:
 /// ASCII PLY vertices (first element "vertex" with scalar properties only); else empty, and
 /// OpenMesh's single-precision values stay. Also refuses a header without end_header.
 inline std::vector<Vec3> parse_ply_vertices(const std::string& _path, const std::string& _data) {
-  auto lines = token_lines(_data, false);
+  auto lines = tool_token_lines(_data, false);
   if (lines.empty() || lines[0].second[0] != "ply")
     throw IoError(_path, "line 1", "not a PLY file (no 'ply' magic)");
   std::size_t i = 1, end_header = 0;
@@ -332,8 +353,8 @@ inline std::vector<Vec3> parse_ply_vertices(const std::string& _path, const std:
     const int need = std::max(ix, std::max(iy, iz));
     if (int(l.second.size()) <= need)
       throw IoError(_path, "line " + std::to_string(l.first), "vertex line too short");
-    p.emplace_back(parse_coord(_path, l.first, l.second[ix]), parse_coord(_path, l.first, l.second[iy]),
-                   parse_coord(_path, l.first, l.second[iz]));
+    p.emplace_back(tool_parse_coord(_path, l.first, l.second[ix]), tool_parse_coord(_path, l.first, l.second[iy]),
+                   tool_parse_coord(_path, l.first, l.second[iz]));
   }
   return p;
 }
@@ -343,7 +364,7 @@ inline std::vector<Vec3> parse_ply_vertices(const std::string& _path, const std:
 /// Loads a tool surface. Throws IoError("<file>: <where>: <reason>") on unusable files.
 /// STL vertices are merged by OpenMesh (equal coordinates), so the surface is connected.
 /// STL stores floats (single precision); OFF, OBJ and ASCII PLY coordinates keep their doubles.
-inline ToolMesh read_tool(const std::string& _path) {
+inline ToolMesh read_tool(const std::string& _path, ReadToolInfo* _info = nullptr) {
   detail::register_tool_readers();
 
   std::ifstream in(_path, std::ios::binary);
@@ -352,7 +373,7 @@ inline ToolMesh read_tool(const std::string& _path) {
   in.close();
   if (data.empty()) throw IoError(_path, "", "empty file");
 
-  const std::string ext = detail::lower_ext(_path);
+  const std::string ext = detail::tool_lower_ext(_path);
   std::string fmt;
   if (ext == "stl" || ext == "stla" || ext == "stlb") fmt = "STL";
   else if (ext == "off") fmt = "OFF";
@@ -407,6 +428,24 @@ inline ToolMesh read_tool(const std::string& _path) {
                                  " vertices, no triangles): not a " + fmt + " surface");
 
   mesh.update_face_normals();
+  if (_info) {
+    ReadToolInfo& i = *_info;
+    i = ReadToolInfo();
+    i.format = fmt;
+    i.binary = binary_stl;
+    i.n_split_faces = importer.n_split;
+    if (fmt == "STL") {
+      i.n_file_faces = binary_stl ? std::size_t(detail::tool_le_u32(
+                                        reinterpret_cast<const unsigned char*>(data.data()) + 80))
+                                  : detail::tool_count_facets(data);
+      // OpenMesh's STL reader drops repeated-corner triangles itself: they never reach us.
+      i.n_dropped_repeated = i.n_file_faces > importer.n_input ? i.n_file_faces - importer.n_input : 0;
+      i.n_dropped_repeated += importer.n_dropped;
+    } else {
+      i.n_file_faces = importer.n_input;
+      i.n_dropped_repeated = importer.n_dropped;
+    }
+  }
   return mesh;
 }
 

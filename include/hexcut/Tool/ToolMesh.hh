@@ -6,6 +6,9 @@
 
 #include <hexcut/Core/Types.hh>
 
+#include <sstream>
+#include <string>
+
 namespace hexcut {
 
 struct ToolMeshTraits : OpenMesh::DefaultTraitsDouble {
@@ -20,7 +23,14 @@ using ToolMesh = OpenMesh::TriMesh_ArrayKernelT<ToolMeshTraits>;
 namespace detail {
 /// OpenMesh point -> Eigen.
 template <class PointT>
-inline Vec3 om_to_vec3(const PointT& _p) { return Vec3(double(_p[0]), double(_p[1]), double(_p[2])); }
+inline Vec3 tool_vec3(const PointT& _p) { return Vec3(double(_p[0]), double(_p[1]), double(_p[2])); }
+inline std::string tool_fmt_point(const Vec3& _p) {
+  std::ostringstream s;
+  s.precision(9);
+  s << "(" << _p[0] << ", " << _p[1] << ", " << _p[2] << ")";
+  return s.str();
+}
+
 } // namespace detail
 
 } // namespace hexcut

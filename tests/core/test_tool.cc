@@ -1,0 +1,377 @@
+// Tool surface layer without CGAL: reading every format, every bad input, check_tool and the
+// feature graph.
+#include <doctest/doctest.h>
+
+#include <hexcut/Tool/FeatureGraph.hh>
+#include <hexcut/Tool/ReadTool.hh>
+#include <hexcut/Tool/ToolCheck.hh>
+
+#include "../tool_fixtures.hh"
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+using namespace hexcut;
+using namespace hexcut_test;
+
+namespace {
+
+std::string tmp(const std::string& _name) { return temp_dir() + "/" + _name; }
+
+/// The message check_tool throws ("" if it accepts the mesh).
+std::string check_msg(const ToolMesh& _m, const std::string& _name = "t") {
+  try {
+    check_tool(_m, _name);
+  } catch (const ToolError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string read_msg(const std::string& _path) {
+  try {
+    read_tool(_path);
+  } catch (const IoError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+bool has(const std::string& _s, const std::string& _part) { return _s.find(_part) != std::string::npos; }
+
+} // namespace
+
+TEST_CASE("read_tool: a cube in every format") {
+  Soup c = make_cube(Vec3(0, 0, 0), Vec3(1, 1, 1));
+  c.v[7] = Vec3(1, 1, 1.000000000123);  // double digits survive in OFF/OBJ/PLY
+  write_stl_ascii(tmp("cube_a.stl"), c);
+  write_stl_binary(tmp("cube_b.stl"), c);
+  write_off(tmp("cube.off"), c);
+  write_obj(tmp("cube.obj"), c);
+  write_ply(tmp("cube.ply"), c);
+  write_off(tmp("CUBE2.OFF"), c);
+  for (const char* n : {"cube_a.stl", "cube_b.stl", "cube.off", "cube.obj", "cube.ply", "CUBE2.OFF"}) {
+    CAPTURE(n);
+    ToolMesh m = read_tool(tmp(n));
+    // STL: OpenMesh merges the 36 corner copies into 8 vertices, so the surface is connected.
+    CHECK(m.n_vertices() == 8);
+    CHECK(m.n_faces() == 12);
+    CHECK_NOTHROW(check_tool(m, n));
+    ToolReport r = inspect_tool(m);
+    CHECK(r.closed);
+    CHECK(r.manifold);
+    CHECK(r.oriented);
+    CHECK(r.n_shells == 1);
+    CHECK(r.volume == doctest::Approx(1.0).epsilon(1e-6));
+    CHECK(r.area == doctest::Approx(6.0).epsilon(1e-6));
+    double zmax = 0;
+    for (auto v : m.vertices()) zmax = std::max(zmax, m.point(v)[2]);
+    const bool is_stl = std::string(n).find(".stl") != std::string::npos;
+    if (!is_stl) CHECK(zmax == 1.000000000123);  // not rounded to float
+    else CHECK(zmax == double(float(1.000000000123)));
+    // face normals are there and outward
+    for (auto f : m.faces()) {
+      Vec3 ctr = Vec3::Zero();
+      for (auto v : m.fv_range(f)) ctr += detail::tool_vec3(m.point(v)) / 3.0;
+      CHECK(detail::tool_vec3(m.normal(f)).dot(ctr - Vec3(0.5, 0.5, 0.5)) > 0);
+    }
+  }
+}
+
+TEST_CASE("read_tool: a sphere from binary STL stays one connected closed surface") {
+  Soup s = make_sphere(3);
+  write_stl_binary(tmp("sphere.stl"), s);
+  ToolMesh m = read_tool(tmp("sphere.stl"));
+  CHECK(m.n_vertices() == s.v.size());
+  CHECK(m.n_faces() == s.f.size());
+  ToolReport r = inspect_tool(m);
+  CHECK(r.closed);
+  CHECK(r.n_shells == 1);
+  CHECK(r.volume == doctest::Approx(4.0 / 3.0 * M_PI).epsilon(0.02));
+}
+
+TEST_CASE("read_tool: bad files") {
+  SUBCASE("missing") {
+    CHECK(has(read_msg(tmp("nope.stl")), "nope.stl: cannot open file"));
+  }
+  SUBCASE("empty") {
+    write_file(tmp("empty.stl"), "");
+    CHECK(has(read_msg(tmp("empty.stl")), "empty.stl: empty file"));
+    write_file(tmp("empty.off"), "  \n\n");
+    CHECK(has(read_msg(tmp("empty.off")), "empty file"));
+  }
+  SUBCASE("truncated binary STL") {
+    std::string b = stl_binary(make_cube());
+    write_file(tmp("trunc.stl"), b.substr(0, 84 + 50 * 6 + 20));
+    const std::string m = read_msg(tmp("trunc.stl"));
+    CHECK(has(m, "trunc.stl: byte 404: truncated binary STL: the header announces 12 triangles (684 bytes)"));
+    write_file(tmp("short.stl"), b.substr(0, 40));
+    CHECK(has(read_msg(tmp("short.stl")), "84-byte header"));
+  }
+  SUBCASE("header promises no triangles") {
+    write_file(tmp("zero.stl"), stl_binary(Soup()));
+    CHECK(has(read_msg(tmp("zero.stl")), "binary STL holds no triangles"));
+  }
+  SUBCASE("NaN coordinate") {
+    Soup c = make_cube();
+    c.v[3][1] = std::numeric_limits<double>::quiet_NaN();
+    write_stl_binary(tmp("nan.stl"), c);
+    CHECK(has(read_msg(tmp("nan.stl")), "non-finite coordinate"));
+    write_off(tmp("nan.off"), c);
+    CHECK(has(read_msg(tmp("nan.off")), "nan.off: line 6: non-finite coordinate 'nan'"));
+    write_obj(tmp("nan.obj"), c);
+    CHECK(has(read_msg(tmp("nan.obj")), "nan.obj: line 5: non-finite coordinate"));
+    c.v[3][1] = std::numeric_limits<double>::infinity();
+    write_ply(tmp("inf.ply"), c);
+    CHECK(has(read_msg(tmp("inf.ply")), "non-finite coordinate 'inf'"));
+  }
+  SUBCASE("garbage") {
+    write_file(tmp("junk.off"), "this is not a mesh\n1 2 3\n");
+    CHECK(has(read_msg(tmp("junk.off")), "junk.off: line 1: not an OFF file"));
+    write_file(tmp("junk.ply"), "ply\nformat ascii 1.0\nelement vertex 3\n");
+    CHECK(has(read_msg(tmp("junk.ply")), "no end_header"));
+    write_file(tmp("junk.stl"), "solid x\n nothing here at all, not even a facet\nendsolid\n");
+    CHECK(has(read_msg(tmp("junk.stl")), "no faces"));
+    write_file(tmp("junk.obj"), "hello\nworld\n");
+    CHECK(has(read_msg(tmp("junk.obj")), "no faces"));
+    write_file(tmp("mesh.xyz"), "1 2 3\n");
+    CHECK(has(read_msg(tmp("mesh.xyz")), "unsupported format '.xyz'"));
+  }
+  SUBCASE("vertices but no faces") {
+    write_file(tmp("nofaces.off"), "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n");
+    CHECK(has(read_msg(tmp("nofaces.off")), "no faces (3 vertices"));
+  }
+  SUBCASE("truncated OFF") {
+    write_file(tmp("short.off"), "OFF\n8 12 0\n0 0 0\n1 0 0\n");
+    CHECK(has(read_msg(tmp("short.off")), "truncated OFF"));
+  }
+}
+
+TEST_CASE("check_tool: defects, each with a precise message") {
+  SUBCASE("open surface") {
+    Soup c = make_cube();
+    c.f.pop_back();
+    write_stl_binary(tmp("open.stl"), c);
+    const std::string m = check_msg(read_tool(tmp("open.stl")), "open.stl");
+    CHECK(has(m, "open.stl: open surface: 3 boundary edge(s), e.g. edge ("));
+    CHECK(!inspect_tool(to_mesh(c)).closed);
+  }
+  SUBCASE("inverted orientation") {
+    Soup c = make_cube();
+    c.flip();
+    write_off(tmp("inv.off"), c);
+    const std::string m = check_msg(read_tool(tmp("inv.off")), "inv.off");
+    CHECK(has(m, "inv.off: oriented inward (signed volume -1"));
+    CHECK(!inspect_tool(to_mesh(c)).oriented);
+  }
+  SUBCASE("one face flipped") {
+    Soup c = make_cube();
+    std::swap(c.f[4][1], c.f[4][2]);
+    write_stl_ascii(tmp("flip1.stl"), c);
+    ToolMesh mesh = read_tool(tmp("flip1.stl"));
+    CHECK(mesh.n_faces() == 12);  // kept, on duplicated vertices
+    const std::string m = check_msg(mesh);
+    CHECK(has(m, "t: inconsistently oriented faces: 3 edge(s) run the same way in both faces, e.g. faces"));
+  }
+  SUBCASE("non-manifold edge: two cubes sharing an edge") {
+    Soup c = make_cube(Vec3(0, 0, 0), Vec3(1, 1, 1));
+    c.append(make_cube(Vec3(1, 1, 0), Vec3(2, 2, 1)));
+    write_stl_binary(tmp("nm_edge.stl"), c);
+    ToolMesh mesh = read_tool(tmp("nm_edge.stl"));
+    CHECK(mesh.n_faces() == 24);
+    const std::string m = check_msg(mesh, "nm_edge.stl");
+    CHECK(has(m, "nm_edge.stl: non-manifold: 1 edge(s) shared by more than two faces, e.g. edge (1, 1, 0)-(1, 1, 1) with 4 faces"));
+    CHECK(!inspect_tool(mesh).manifold);
+  }
+  SUBCASE("non-manifold edge: a fin on a cube edge") {
+    Soup c = make_cube();
+    c.v.emplace_back(0.5, -1, 0);  // fin on the edge (0,0,0)-(1,0,0), double-sided
+    c.f.push_back({0, 1, 8});
+    c.f.push_back({1, 0, 8});
+    write_obj(tmp("fin.obj"), c);
+    const std::string m = check_msg(read_tool(tmp("fin.obj")));
+    CHECK(has(m, "non-manifold: 1 edge(s) shared by more than two faces, e.g. edge (0, 0, 0)-(1, 0, 0) with 4 faces"));
+  }
+  SUBCASE("non-manifold vertex: two cubes sharing a corner") {
+    Soup c = make_cube(Vec3(0, 0, 0), Vec3(1, 1, 1));
+    c.append(make_cube(Vec3(1, 1, 1), Vec3(2, 2, 2)));
+    write_stl_binary(tmp("nm_vertex.stl"), c);
+    const std::string m = check_msg(read_tool(tmp("nm_vertex.stl")));
+    CHECK(has(m, "non-manifold: 1 vertex(es) where separate sheets touch, e.g. at (1, 1, 1)"));
+  }
+  SUBCASE("degenerate: zero-area sliver in a closed surface") {
+    // Split the edge a-b = 0-1 at m on one side and close the slit with the sliver (a, b, m).
+    Soup c = make_cube();
+    const int mid = int(c.v.size());
+    c.v.emplace_back(0.5, 0, 0);
+    // faces using the directed edge 0->1: split it through mid; the face using 1->0 stays.
+    std::vector<std::array<int, 3>> nf;
+    for (auto f : c.f) {
+      int k = -1;
+      for (int i = 0; i < 3; ++i)
+        if (f[i] == 0 && f[(i + 1) % 3] == 1) k = i;
+      if (k < 0) { nf.push_back(f); continue; }
+      const int o = f[(k + 2) % 3];
+      nf.push_back({0, mid, o});
+      nf.push_back({mid, 1, o});
+    }
+    nf.push_back({0, 1, mid});  // the sliver closes 1->0 (other face), mid->0 and 1->mid
+    c.f = nf;
+    ToolMesh mesh = to_mesh(c);
+    const std::string m = check_msg(mesh);
+    CHECK(has(m, "t: 1 degenerate triangle(s) (zero area or repeated vertices), e.g. face"));
+    CHECK(has(m, "at (0.5, 0, 0)"));
+  }
+  SUBCASE("degenerate: repeated corner in a file is dropped and counted") {
+    Soup c = make_cube();
+    c.f.push_back({0, 0, 5});
+    c.f.push_back({5, 2, 5});
+    write_stl_binary(tmp("rep.stl"), c);
+    write_stl_ascii(tmp("rep_a.stl"), c);
+    write_off(tmp("rep.off"), c);
+    for (const char* n : {"rep.stl", "rep_a.stl", "rep.off"}) {
+      CAPTURE(n);
+      ReadToolInfo info;
+      ToolMesh mesh = read_tool(tmp(n), &info);
+      CHECK(mesh.n_faces() == 12);
+      CHECK(info.n_file_faces == 14);
+      CHECK(info.n_dropped_repeated == 2);
+      CHECK(check_msg(mesh) == "");  // no area, edges a-b and b-a cancel: nothing lost
+    }
+  }
+  SUBCASE("degenerate: repeated position on distinct vertices") {
+    Soup c = make_cube();
+    c.v.push_back(c.v[0]);  // two copies of vertex 0 and one of vertex 5: a loose triangle
+    c.v.push_back(c.v[0]);
+    c.v.push_back(c.v[5]);
+    c.f.push_back({8, 9, 10});
+    const std::string m = check_msg(to_mesh(c));
+    CHECK(has(m, "t: 1 degenerate triangle(s) (zero area or repeated vertices), e.g. face 12 at ("));
+  }
+  SUBCASE("two disjoint closed shells are fine, a cavity too") {
+    Soup c = make_cube(Vec3(0, 0, 0), Vec3(1, 1, 1));
+    c.append(make_cube(Vec3(3, 0, 0), Vec3(4, 1, 1)));
+    CHECK(check_msg(to_mesh(c)) == "");
+    CHECK(inspect_tool(to_mesh(c)).n_shells == 2);
+    Soup hollow = make_cube(Vec3(0, 0, 0), Vec3(3, 3, 3));
+    Soup cavity = make_cube(Vec3(1, 1, 1), Vec3(2, 2, 2));
+    cavity.flip();
+    hollow.append(cavity);
+    CHECK(check_msg(to_mesh(hollow)) == "");
+    CHECK(inspect_tool(to_mesh(hollow)).volume == doctest::Approx(26.0));
+    // an inward shell beside the other one is not a cavity
+    Soup bad = make_cube(Vec3(0, 0, 0), Vec3(3, 3, 3));
+    Soup out = make_cube(Vec3(5, 0, 0), Vec3(6, 1, 1));
+    out.flip();
+    bad.append(out);
+    CHECK(has(check_msg(to_mesh(bad)), "1 shell(s) oriented inward and not inside another"));
+  }
+  SUBCASE("disjoint shells, one open") {
+    Soup c = make_cube(Vec3(0, 0, 0), Vec3(1, 1, 1));
+    Soup d = make_cube(Vec3(3, 0, 0), Vec3(4, 1, 1));
+    d.f.pop_back();
+    c.append(d);
+    CHECK(has(check_msg(to_mesh(c)), "open surface: 3 boundary edge(s)"));
+  }
+}
+
+TEST_CASE("feature graph: cube") {
+  ToolMesh m = to_mesh(make_cube());
+  FeatureGraph g = build_feature_graph(m);
+  CHECK(g.n_feature_edges() == 12);
+  CHECK(g.n_corners() == 8);
+  CHECK(g.n_curves() == 12);
+  CHECK(g.n_patches == 6);
+  for (const auto& c : g.curves) {
+    CHECK(!c.closed);
+    CHECK(c.vertices.size() == 2);
+    CHECK(c.points.size() == 2);
+    CHECK(c.edges.size() == 1);
+    CHECK(g.is_corner[c.vertices.front()]);
+    CHECK(g.is_corner[c.vertices.back()]);
+    CHECK(c.patch[0] >= 0);
+    CHECK(c.patch[1] >= 0);
+    CHECK(c.patch[0] != c.patch[1]);
+  }
+  // every patch is a square: 2 faces
+  std::vector<int> count(g.n_patches, 0);
+  for (int p : g.face_patch) count[p]++;
+  for (int n : count) CHECK(n == 2);
+  // deterministic
+  FeatureGraph h = build_feature_graph(m);
+  CHECK(h.face_patch == g.face_patch);
+  for (std::size_t i = 0; i < g.curves.size(); ++i) CHECK(h.curves[i].vertices == g.curves[i].vertices);
+  ToolReport r = inspect_tool(m);
+  CHECK(r.n_feature_edges == 12);
+  CHECK(r.n_corners == 8);
+  CHECK(r.n_feature_curves == 12);
+}
+
+TEST_CASE("feature graph: 32-sided prism") {
+  ToolMesh m = to_mesh(make_prism(32, 1.0, 2.0));
+  CHECK(check_msg(m) == "");
+  SUBCASE("default 30 degrees: two rims, closed, no corner") {
+    FeatureGraph g = build_feature_graph(m);
+    CHECK(g.n_feature_edges() == 64);
+    CHECK(g.n_corners() == 0);
+    REQUIRE(g.n_curves() == 2);
+    CHECK(g.n_patches == 3);
+    for (const auto& c : g.curves) {
+      CHECK(c.closed);
+      CHECK(c.vertices.size() == 32);
+      CHECK(c.edges.size() == 32);
+      const double z = c.points[0][2];
+      for (const auto& p : c.points) {
+        CHECK(p[2] == z);
+        CHECK(std::hypot(p[0], p[1]) == doctest::Approx(1.0));
+      }
+      CHECK(c.patch[0] != c.patch[1]);
+    }
+    // consecutive curve vertices are joined by the listed edges
+    const auto& c = g.curves[0];
+    for (std::size_t i = 0; i < c.vertices.size(); ++i) {
+      auto e = m.edge_handle(c.edges[i]);
+      int a = m.from_vertex_handle(m.halfedge_handle(e, 0)).idx(), b = m.to_vertex_handle(m.halfedge_handle(e, 0)).idx();
+      int u = c.vertices[i], w = c.vertices[(i + 1) % c.vertices.size()];
+      CHECK(((a == u && b == w) || (a == w && b == u)));
+    }
+  }
+  SUBCASE("threshold below the side angle (11.25 degrees): the side edges are features") {
+    FeatureGraph g = build_feature_graph(m, 10.0);
+    CHECK(g.n_feature_edges() == 96);
+    CHECK(g.n_corners() == 64);
+    CHECK(g.n_curves() == 96);
+    CHECK(g.n_patches == 34);
+  }
+  SUBCASE("threshold above 90 degrees: no features, one patch") {
+    FeatureGraph g = build_feature_graph(m, 95.0);
+    CHECK(g.n_feature_edges() == 0);
+    CHECK(g.n_curves() == 0);
+    CHECK(g.n_patches == 1);
+  }
+}
+
+TEST_CASE("feature graph: a sharp turn on a feature chain makes a corner") {
+  // An open flat square: its boundary edges are features, each corner has exactly two of them
+  // and turns by 90 degrees, so only the turn rule makes it a corner.
+  Soup sq;
+  sq.v = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0), Vec3(0, 1, 0)};
+  sq.f = {{0, 1, 2}, {0, 2, 3}};
+  ToolMesh m = to_mesh(sq);
+  FeatureGraph g = build_feature_graph(m, 30.0);
+  CHECK(g.n_feature_edges() == 4);
+  CHECK(g.n_corners() == 4);
+  CHECK(g.n_curves() == 4);
+  CHECK(g.n_patches == 1);
+  FeatureGraph h = build_feature_graph(m, 95.0);  // turns of 90 degrees are now smooth
+  CHECK(h.n_corners() == 0);
+  REQUIRE(h.n_curves() == 1);
+  CHECK(h.curves[0].closed);
+  CHECK(h.curves[0].vertices.size() == 4);
+  CHECK(h.curves[0].patch[0] == 0);
+  CHECK(h.curves[0].patch[1] == -1);  // the boundary side
+  // 8-sided prism: sides are 45 degrees apart, rims turn by 45 degrees
+  CHECK(build_feature_graph(to_mesh(make_prism(8)), 50.0).n_corners() == 0);
+  CHECK(build_feature_graph(to_mesh(make_prism(8)), 44.0).n_corners() == 16);
+}

@@ -1,0 +1,202 @@
+#pragma once
+/// \file tool_fixtures.hh
+/// Tiny tool surfaces built in code (cube, prism, sphere, ...) and writers for every format
+/// read_tool() accepts, so the tool tests need no data files.
+#include <hexcut/Tool/ToolMesh.hh>
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <string>
+#include <vector>
+#include <unistd.h>
+
+namespace hexcut_test {
+
+using hexcut::Vec3;
+
+/// A polygon soup: points and outward-oriented triangles (counter-clockwise seen from outside).
+struct Soup {
+  std::vector<Vec3> v;
+  std::vector<std::array<int, 3>> f;
+
+  void append(const Soup& _o) {
+    const int off = int(v.size());
+    v.insert(v.end(), _o.v.begin(), _o.v.end());
+    for (auto t : _o.f) f.push_back({t[0] + off, t[1] + off, t[2] + off});
+  }
+  void flip() {
+    for (auto& t : f) std::swap(t[1], t[2]);
+  }
+};
+
+/// Axis-aligned box, 8 vertices, 12 triangles, outward.
+inline Soup make_cube(const Vec3& _lo = Vec3(0, 0, 0), const Vec3& _hi = Vec3(1, 1, 1)) {
+  Soup s;
+  for (int i = 0; i < 8; ++i)
+    s.v.emplace_back(i & 1 ? _hi[0] : _lo[0], i & 2 ? _hi[1] : _lo[1], i & 4 ? _hi[2] : _lo[2]);
+  // quads, counter-clockwise from outside
+  const int q[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (auto& r : q) {
+    s.f.push_back({r[0], r[1], r[2]});
+    s.f.push_back({r[0], r[2], r[3]});
+  }
+  return s;
+}
+
+/// Regular n-gon prism (a faceted cylinder) of radius _r from z=0 to z=_h, outward.
+inline Soup make_prism(int _n, double _r = 1.0, double _h = 1.0) {
+  Soup s;
+  for (int k = 0; k < 2; ++k)
+    for (int i = 0; i < _n; ++i) {
+      const double a = 2.0 * M_PI * i / _n;
+      s.v.emplace_back(_r * std::cos(a), _r * std::sin(a), k * _h);
+    }
+  const int cb = int(s.v.size());
+  s.v.emplace_back(0, 0, 0);
+  s.v.emplace_back(0, 0, _h);
+  for (int i = 0; i < _n; ++i) {
+    const int j = (i + 1) % _n;
+    s.f.push_back({i, j, _n + j});
+    s.f.push_back({i, _n + j, _n + i});
+    s.f.push_back({cb, j, i});                 // bottom, normal -z
+    s.f.push_back({cb + 1, _n + i, _n + j});   // top, normal +z
+  }
+  return s;
+}
+
+/// Subdivided icosahedron projected on the sphere of radius _r around _c, outward.
+inline Soup make_sphere(int _levels = 3, double _r = 1.0, const Vec3& _c = Vec3(0, 0, 0)) {
+  Soup s;
+  const double t = (1.0 + std::sqrt(5.0)) / 2.0;
+  const double iv[12][3] = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
+                            {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+  for (auto& p : iv) s.v.push_back(Vec3(p[0], p[1], p[2]).normalized());
+  s.f = {{0, 11, 5}, {0, 5, 1}, {0, 1, 7}, {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+         {11, 10, 2}, {10, 7, 6}, {7, 1, 8}, {3, 9, 4}, {3, 4, 2}, {3, 2, 6}, {3, 6, 8},
+         {3, 8, 9}, {4, 9, 5}, {2, 4, 11}, {6, 2, 10}, {8, 6, 7}, {9, 8, 1}};
+  for (int l = 0; l < _levels; ++l) {
+    std::map<std::pair<int, int>, int> mid;
+    auto m = [&](int a, int b) {
+      auto key = std::make_pair(std::min(a, b), std::max(a, b));
+      auto it = mid.find(key);
+      if (it != mid.end()) return it->second;
+      s.v.push_back((s.v[a] + s.v[b]).normalized());
+      return mid[key] = int(s.v.size()) - 1;
+    };
+    std::vector<std::array<int, 3>> nf;
+    for (auto f : s.f) {
+      int a = m(f[0], f[1]), b = m(f[1], f[2]), c = m(f[2], f[0]);
+      nf.push_back({f[0], a, c});
+      nf.push_back({f[1], b, a});
+      nf.push_back({f[2], c, b});
+      nf.push_back({a, b, c});
+    }
+    s.f.swap(nf);
+  }
+  for (auto& p : s.v) p = _c + _r * p;
+  return s;
+}
+
+/// Builds a ToolMesh (faces OpenMesh cannot link are skipped: fixtures are meant valid).
+inline hexcut::ToolMesh to_mesh(const Soup& _s) {
+  hexcut::ToolMesh m;
+  std::vector<OpenMesh::VertexHandle> vh;
+  for (auto& p : _s.v) vh.push_back(m.add_vertex(hexcut::ToolMesh::Point(p[0], p[1], p[2])));
+  for (auto& f : _s.f) m.add_face(vh[f[0]], vh[f[1]], vh[f[2]]);
+  m.update_face_normals();
+  return m;
+}
+
+// --- writers ---------------------------------------------------------------------------------
+
+/// A fresh directory under /tmp for one test run.
+inline std::string temp_dir() {
+  static std::string dir = [] {
+    char tmpl[] = "/tmp/hexcut_tool_XXXXXX";
+    const char* d = mkdtemp(tmpl);
+    return std::string(d ? d : "/tmp");
+  }();
+  return dir;
+}
+
+inline Vec3 tri_normal(const Soup& _s, const std::array<int, 3>& _f) {
+  Vec3 n = (_s.v[_f[1]] - _s.v[_f[0]]).cross(_s.v[_f[2]] - _s.v[_f[0]]);
+  return n.norm() > 0 ? Vec3(n.normalized()) : Vec3(0, 0, 0);
+}
+
+inline void write_stl_ascii(const std::string& _path, const Soup& _s) {
+  std::ofstream o(_path);
+  o.precision(17);
+  o << "solid fixture\n";
+  for (auto& f : _s.f) {
+    Vec3 n = tri_normal(_s, f);
+    o << "  facet normal " << n[0] << " " << n[1] << " " << n[2] << "\n    outer loop\n";
+    for (int k = 0; k < 3; ++k)
+      o << "      vertex " << _s.v[f[k]][0] << " " << _s.v[f[k]][1] << " " << _s.v[f[k]][2] << "\n";
+    o << "    endloop\n  endfacet\n";
+  }
+  o << "endsolid fixture\n";
+}
+
+inline void put_f32(std::string& _b, float _x) {
+  char c[4];
+  std::memcpy(c, &_x, 4);
+  _b.append(c, 4);
+}
+
+/// Binary STL as a string; _n_header overrides the triangle count written in the header.
+inline std::string stl_binary(const Soup& _s, long _n_header = -1) {
+  std::string b(80, ' ');
+  b.replace(0, 15, "hexcut fixture ");
+  std::uint32_t n = _n_header < 0 ? std::uint32_t(_s.f.size()) : std::uint32_t(_n_header);
+  for (int k = 0; k < 4; ++k) b.push_back(char((n >> (8 * k)) & 0xff));
+  for (auto& f : _s.f) {
+    Vec3 nn = tri_normal(_s, f);
+    for (int k = 0; k < 3; ++k) put_f32(b, float(nn[k]));
+    for (int i = 0; i < 3; ++i)
+      for (int k = 0; k < 3; ++k) put_f32(b, float(_s.v[f[i]][k]));
+    b.push_back(0);
+    b.push_back(0);
+  }
+  return b;
+}
+
+inline void write_file(const std::string& _path, const std::string& _data) {
+  std::ofstream o(_path, std::ios::binary);
+  o << _data;
+}
+
+inline void write_stl_binary(const std::string& _path, const Soup& _s) { write_file(_path, stl_binary(_s)); }
+
+inline void write_off(const std::string& _path, const Soup& _s) {
+  std::ofstream o(_path);
+  o.precision(17);
+  o << "OFF\n" << _s.v.size() << " " << _s.f.size() << " 0\n";
+  for (auto& p : _s.v) o << p[0] << " " << p[1] << " " << p[2] << "\n";
+  for (auto& f : _s.f) o << "3 " << f[0] << " " << f[1] << " " << f[2] << "\n";
+}
+
+inline void write_obj(const std::string& _path, const Soup& _s) {
+  std::ofstream o(_path);
+  o.precision(17);
+  o << "# fixture\n";
+  for (auto& p : _s.v) o << "v " << p[0] << " " << p[1] << " " << p[2] << "\n";
+  for (auto& f : _s.f) o << "f " << f[0] + 1 << " " << f[1] + 1 << " " << f[2] + 1 << "\n";
+}
+
+inline void write_ply(const std::string& _path, const Soup& _s) {
+  std::ofstream o(_path);
+  o.precision(17);
+  o << "ply\nformat ascii 1.0\nelement vertex " << _s.v.size()
+    << "\nproperty double x\nproperty double y\nproperty double z\nelement face " << _s.f.size()
+    << "\nproperty list uchar int vertex_indices\nend_header\n";
+  for (auto& p : _s.v) o << p[0] << " " << p[1] << " " << p[2] << "\n";
+  for (auto& f : _s.f) o << "3 " << f[0] << " " << f[1] << " " << f[2] << "\n";
+}
+
+} // namespace hexcut_test
