@@ -37,14 +37,18 @@ inline std::string read_whole_file(const std::string& _path) {
     throw IoError(_path, "open", "cannot open file: not a regular file");
   std::FILE* f = std::fopen(_path.c_str(), "rb");
   if (!f) throw IoError(_path, "open", std::string("cannot open file: ") + std::strerror(errno));
+  // The reported size is only a hint (the file may change under us): read until EOF.
   std::string buf;
-  char chunk[1 << 16];
-  // Read by chunks rather than trusting the size the file system reports (pipes, /proc, races).
+  auto hint = std::filesystem::file_size(_path, ec);
+  size_t cap = ec ? size_t(1 << 16) : size_t(hint) + 1;
+  size_t len = 0;
   for (;;) {
-    size_t n = std::fread(chunk, 1, sizeof chunk, f);
-    buf.append(chunk, n);
-    if (n < sizeof chunk) break;
+    buf.resize(cap);
+    len += std::fread(&buf[len], 1, cap - len, f);
+    if (len < cap) break;
+    cap *= 2;
   }
+  buf.resize(len);
   bool bad = std::ferror(f) != 0;
   std::fclose(f);
   if (bad) throw IoError(_path, "byte " + std::to_string(buf.size()), "read error");

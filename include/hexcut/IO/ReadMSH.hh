@@ -75,8 +75,6 @@ public:
       auto sec = c_.token();
       if (sec.empty()) break;
       const char* at = c_.token_pos();
-      if (sec[0] != '$')
-        fail(at, "expected a section such as $Nodes, got " + quote_text(sec));
       if (!have_format) {
         if (sec != "$MeshFormat")
           fail(at, "not a gmsh MSH file: expected $MeshFormat, got " + quote_text(sec));
@@ -84,6 +82,7 @@ public:
         have_format = true;
         continue;
       }
+      if (sec[0] != '$') fail(at, "expected a section such as $Nodes, got " + quote_text(sec));
       std::string name(sec.substr(1));
       if (name == "Nodes") version_ == 2 ? nodes2(at) : nodes4(at);
       else if (name == "Elements") version_ == 2 ? elements2(at) : elements4(at);
