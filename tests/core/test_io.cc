@@ -58,7 +58,7 @@ MeshData make_grid(int _nx, int _ny, int _nz) {
   for (int k = 0; k <= _nz; ++k)
     for (int j = 0; j <= _ny; ++j)
       for (int i = 0; i <= _nx; ++i)
-        m.points.emplace_back(i / 3.0 + jitter(rng), j * 0.1 + jitter(rng), k * M_PI + jitter(rng));
+        m.points.emplace_back(i / 3.0 + jitter(rng), j * 0.1 + jitter(rng), k * 3.141592653589793 + jitter(rng));
   m.points[0] = Vec3(-0.0, 4.9406564584124654e-324, 1e-300);
   m.points[1][1] = 1.7976931348623157e308 / 1e10;
   for (int k = 0; k < _nz; ++k)
