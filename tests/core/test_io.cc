@@ -22,14 +22,22 @@ using hexcut::Vec3;
 
 namespace {
 
+/// A fresh directory for this run's files, removed when the test program exits.
 fs::path io_dir() {
-  static fs::path dir = [] {
-    std::random_device rd;
-    fs::path d = fs::temp_directory_path() / ("hexcut_test_io_" + std::to_string(rd()));
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir;
+  struct Dir {
+    fs::path path;
+    Dir() {
+      std::random_device rd;
+      path = fs::temp_directory_path() / ("hexcut_test_io_" + std::to_string(rd()));
+      fs::create_directories(path);
+    }
+    ~Dir() {
+      std::error_code ec;
+      fs::remove_all(path, ec);
+    }
+  };
+  static Dir dir;
+  return dir.path;
 }
 
 std::string io_path(const std::string& _name) { return (io_dir() / _name).string(); }
