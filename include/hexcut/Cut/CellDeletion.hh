@@ -1,7 +1,7 @@
 #pragma once
 /// \file CellDeletion.hh
 /// Stage 3 of the paper, decided early: which hexes lie inside the tool. A hex goes when its
-/// centroid is inside; then the kept set is repaired so its boundary stays a manifold (no two
+/// centroid, or the centre of one of its boundary faces, is inside; then the kept set is repaired so its boundary stays a manifold (no two
 /// kept groups touching only at an edge or a node, no pinched cavity), because pillowing and
 /// the evaluator's closed-boundary check both need a manifold surface. The cells are actually
 /// removed after pillowing, by delete_marked_cells().
@@ -64,7 +64,20 @@ CellDeletionResult classify_cells(const Mesh& _m, Inside&& _inside) {
   for (CellHandle c : _m.cells()) {
     Vec3 cen(0, 0, 0);
     for (auto& p : _m.cell_points(c)) cen += p / 8.0;
-    if (_inside(cen)) { R.remove[c.idx()] = 1; ++R.n_inside; }
+    bool in = _inside(cen);
+    // A hex whose boundary face is cut past its centre goes too, although its centroid is
+    // outside (a shallow cut: chamfer, dimple). Keeping it would put that boundary face on the
+    // new surface, and a boundary patch always has corner quads with two edges on the
+    // intersection line, which flatten into degenerate hexes once those edges lie on the curve.
+    // Deleted instead, its inner faces carry the cut and each has at most one edge on the rim.
+    if (!in)
+      for (FaceHandle f : _m.cell_faces(c)) {
+        if (!_m.is_boundary(f)) continue;
+        Vec3 fc(0, 0, 0);
+        for (auto v : _m.face_vertices(f)) fc += _m.point(v) / 4.0;
+        if (_inside(fc)) { in = true; break; }
+      }
+    if (in) { R.remove[c.idx()] = 1; ++R.n_inside; }
   }
   // Repair: where kept cells around a node fall into several groups, or (inside the mesh) the
   // deleted ones do, restore the smallest deleted group. Restoring only ever adds cells, so
