@@ -19,6 +19,7 @@ struct Args {
   double lambda = 3.0, a = 3.0;
   hexcut::PillowMode pillow = hexcut::PillowMode::Auto;
   bool binary = false, quiet = false;
+  int sweeps = -1;
 };
 
 [[noreturn]] void usage_error(const std::string& _msg) {
@@ -29,7 +30,7 @@ struct Args {
 double number(const char* _opt, const char* _s) {
   char* end = nullptr;
   double v = std::strtod(_s, &end);
-  if (!end || *end || !std::isfinite(v) || v <= 0) usage_error(std::string(_opt) + " needs a positive number, got '" + _s + "'");
+  if (!end || *end || !std::isfinite(v) || v < 0) usage_error(std::string(_opt) + " needs a non-negative number, got '" + _s + "'");
   return v;
 }
 
@@ -53,7 +54,8 @@ Args parse(int argc, char** argv) {
       else if (m == "always") a.pillow = hexcut::PillowMode::Always;
       else if (m == "never") a.pillow = hexcut::PillowMode::Never;
       else usage_error("--pillow takes auto, always or never, got '" + m + "'");
-    } else if (s == "--binary") a.binary = true;
+    } else if (s == "--smooth-sweeps") a.sweeps = int(number("--smooth-sweeps", value()));
+    else if (s == "--binary") a.binary = true;
     else if (s == "--quiet" || s == "-q") a.quiet = true;
     else if (s == "-h" || s == "--help") {
       std::printf("usage: hexcut INPUT TOOL -o OUTPUT [--report R.json] [--nages N.vtk] [--lambda L] [--a A] [--pillow auto|always|never] [--binary] [--quiet]\n");
@@ -98,6 +100,7 @@ int main(int argc, char** argv) {
     hexcut::CutOptions opt;
     opt.pillow = args.pillow;
     opt.stop_after_nages = args.output.empty();
+    if (args.sweeps >= 0) opt.smoothing.max_sweeps = args.sweeps;
     if (!args.quiet && mesh.n_cells() >= 50000)
       opt.on_stage = [](const std::string& s) { std::fprintf(stderr, "hexcut: %s...\n", s.c_str()); };
     hexcut::HexCutterT<hexcut::HexMesh, CliTraits> cutter(hexcut::RuntimeWeights{args.lambda, args.a}, opt);

@@ -1,7 +1,7 @@
 #pragma once
 /// \file CellDeletion.hh
-/// Stage 3 of the paper, decided early: which hexes lie inside the tool. A hex goes when its
-/// centroid, or the centre of one of its boundary faces, is inside; then the kept set is repaired so its boundary stays a manifold (no two
+/// Stage 3 of the paper, decided early: which hexes lie inside the tool (see classify_cells);
+/// then the kept set is repaired so its boundary stays a manifold (no two
 /// kept groups touching only at an edge or a node, no pinched cavity), because pillowing and
 /// the evaluator's closed-boundary check both need a manifold surface. The cells are actually
 /// removed after pillowing, by delete_marked_cells().
@@ -55,28 +55,26 @@ int star_components(const Mesh& _m, VertexHandle _v, Pred _pred, std::vector<Cel
 }
 }  // namespace detail
 
-/// Marks the hexes to delete. `_inside(p)` is the kernel's strict inside test.
-template <class Mesh, class Inside>
-CellDeletionResult classify_cells(const Mesh& _m, Inside&& _inside) {
+/// Marks the hexes to delete: those with a node deeper than `_depth` inside the tool.
+/// `_depth_of(p)` returns how far p lies inside the tool (<= 0 outside).
+///
+/// Why nodes and not centroids: every kept node is then outside the tool or within `_depth`
+/// of its surface, so the new surface only ever moves into the deleted space (kept hexes are
+/// stretched, never crushed), a shallow cut (chamfer, dimple) still deletes the hexes it
+/// crosses, and no kept input boundary face is left on the tool. The cut surface is then made
+/// of inner faces only, each with at most one edge on a smooth intersection line; a boundary
+/// face on the cut would have corner quads with two edges on the line, which flatten into
+/// degenerate hexes once those edges lie on the curve.
+template <class Mesh, class Depth>
+CellDeletionResult classify_cells(const Mesh& _m, Depth&& _depth_of, double _depth) {
   auto t0 = std::chrono::steady_clock::now();
   CellDeletionResult R;
   R.remove.assign(_m.n_cells_storage(), 0);
+  std::vector<unsigned char> deep(_m.n_vertices(), 0);
+  for (VertexHandle v : _m.vertices()) deep[v.idx()] = _depth_of(_m.point(v)) > _depth;
   for (CellHandle c : _m.cells()) {
-    Vec3 cen(0, 0, 0);
-    for (auto& p : _m.cell_points(c)) cen += p / 8.0;
-    bool in = _inside(cen);
-    // A hex whose boundary face is cut past its centre goes too, although its centroid is
-    // outside (a shallow cut: chamfer, dimple). Keeping it would put that boundary face on the
-    // new surface, and a boundary patch always has corner quads with two edges on the
-    // intersection line, which flatten into degenerate hexes once those edges lie on the curve.
-    // Deleted instead, its inner faces carry the cut and each has at most one edge on the rim.
-    if (!in)
-      for (FaceHandle f : _m.cell_faces(c)) {
-        if (!_m.is_boundary(f)) continue;
-        Vec3 fc(0, 0, 0);
-        for (auto v : _m.face_vertices(f)) fc += _m.point(v) / 4.0;
-        if (_inside(fc)) { in = true; break; }
-      }
+    bool in = false;
+    for (VertexHandle v : _m.cell_vertices(c)) in = in || deep[v.idx()];
     if (in) { R.remove[c.idx()] = 1; ++R.n_inside; }
   }
   // Repair: where kept cells around a node fall into several groups, or (inside the mesh) the

@@ -26,9 +26,11 @@ int nearest_node(const Mesh& _m, const CutSurface& _Q, const MatchState& _S, con
 }
 }  // namespace detail
 
-template <class Mesh, class PathFinder>
+/// `_patch_normal(p, patch)`: the tool's outward unit normal on `patch` nearest to p; it lets a
+/// tool edge's path prefer cut-surface edges whose two quads face the edge's two side patches.
+template <class Mesh, class PathFinder, class PatchNormal>
 void match_edges(const Mesh& _m, const BoundaryModelT<Mesh>& _bm, const Nages& _N, const CutSurface& _Q,
-                 const PathFinder& _finder, MatchState& _S) {
+                 const PathFinder& _finder, PatchNormal&& _patch_normal, MatchState& _S) {
   auto t0 = std::chrono::steady_clock::now();
   PathGraph G;
   G.pos.resize(_Q.nodes.size());
@@ -60,15 +62,39 @@ void match_edges(const Mesh& _m, const BoundaryModelT<Mesh>& _bm, const Nages& _
       _S.assigned[n] = 1;
     }
   };
+  // quad normals, outward from the kept side (towards the tool)
+  std::vector<Vec3> qn(_Q.quads.size());
+  for (std::size_t q = 0; q < _Q.quads.size(); ++q) {
+    const auto& v = _Q.quads[q];
+    qn[q] = detail::quad_normal(_m.point(v[0]), _m.point(v[1]), _m.point(v[2]), _m.point(v[3]));
+  }
+  // Crease cost for a ge: an edge whose two quads face the two side patches (n = -m) is free,
+  // a flat edge costs twice its length. The cut surface lies up to one cell off the tool, so
+  // nearness alone would as often pick a row beside the crease, and the strip between would
+  // collapse onto the edge when projected.
+  auto crease_cost = [&](const NagesEdge& E, std::vector<double>& cost) {
+    cost.assign(_Q.edges.size(), 0.0);
+    if (E.kind != NagesKind::ge || E.side_patches[0] < 0 || E.side_patches[1] < 0) return;
+    for (std::size_t e = 0; e < _Q.edges.size(); ++e) {
+      if (_Q.edge_quads[e].size() != 2) continue;
+      Vec3 mid = 0.5 * (G.pos[_Q.edges[e][0]] + G.pos[_Q.edges[e][1]]);
+      if (E.curve.project(mid).dist > 3 * _bm.h) continue;
+      Vec3 m1 = _patch_normal(mid, E.side_patches[0]), m2 = _patch_normal(mid, E.side_patches[1]);
+      const Vec3& n1 = qn[_Q.edge_quads[e][0]];
+      const Vec3& n2 = qn[_Q.edge_quads[e][1]];
+      double a = 0.5 * std::max(-n1.dot(m1) - n2.dot(m2), -n1.dot(m2) - n2.dot(m1));
+      cost[e] = 4.0 * (1.0 - a) * (G.pos[_Q.edges[e][0]] - G.pos[_Q.edges[e][1]]).norm();
+    }
+  };
   auto run = [&](int ei, const Curve& leg, int from, int to, const std::vector<unsigned char>& allowed) {
     G.edge_allowed = allowed;
     G.blocked = _S.assigned;
+    crease_cost(_N.edges[ei], G.edge_extra);
     PathRequest r;
     r.curve = &leg;
     r.from = from;
     r.to = to;
     r.h = _bm.h;
-    (void)ei;
     return _finder.find(G, r);
   };
   // il first: they live on the rim and anchor the ge ends

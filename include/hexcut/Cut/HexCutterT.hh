@@ -28,6 +28,7 @@ struct CutOptions {
   double feature_angle_deg = 30.0;  ///< dihedral angle above which an edge is sharp (tool and mesh)
   PillowMode pillow = PillowMode::Auto;
   int smoothing_rings = 3;          ///< nodes within this many edges of the cut may move
+  double delete_depth = 0.05;       ///< a hex goes when a node is deeper than this (x h) in the tool
   SmoothingOptions smoothing;
   bool stop_after_nages = false;
   /// Called at the start of each stage (progress lines on the command line).
@@ -140,7 +141,11 @@ const CutReport& HexCutterT<Mesh, Traits>::cut(Mesh& _m, const ToolMesh& _tool) 
   // ---- stage 3 (decided first): which hexes lie inside the tool ----
   auto inside = [&](const Vec3& p) { return tk->inside(p); };
   CellDeletionResult del = timed("classify", [&](StageReport& st) {
-    auto r = classify_cells(_m, inside);
+    auto depth = [&](const Vec3& p) {
+      if ((p.array() < tk->bbox_min().array()).any() || (p.array() > tk->bbox_max().array()).any()) return 0.0;
+      return tk->inside(p) ? std::sqrt(tk->closest(p).sq_dist) : 0.0;
+    };
+    auto r = classify_cells(_m, depth, opt_.delete_depth * bm.h);
     st.counts = {{"inside", double(r.n_inside)}, {"restored", double(r.n_restored)}};
     return r;
   });
@@ -158,13 +163,22 @@ const CutReport& HexCutterT<Mesh, Traits>::cut(Mesh& _m, const ToolMesh& _tool) 
 
   // ---- stage 2: matching (points, edges, faces) ----
   MatchState S;
+  ToolMesh normals(_tool);
+  normals.request_face_normals();
+  normals.update_face_normals();
+  auto patch_normal = [&](const Vec3& p, int patch) {
+    auto c = tk->closest_on_patch(p, patch);
+    if (c.face < 0) return Vec3(0, 0, 0);
+    auto n = normals.normal(ToolMesh::FaceHandle(c.face));
+    return Vec3(n[0], n[1], n[2]);
+  };
   timed("match_points", [&](StageReport& st) {
-    match_points(_m, bm, nages_, Q, del.remove, S);
+    match_points(_m, bm, nages_, Q, del.remove, patch_normal, S);
     st.counts = {{"matched", double(S.points_matched)}, {"points", double(nages_.points.size())}};
   });
   timed("match_edges", [&](StageReport& st) {
     PathFinder finder(weights_);
-    match_edges(_m, bm, nages_, Q, finder, S);
+    match_edges(_m, bm, nages_, Q, finder, patch_normal, S);
     st.counts = {{"matched", double(S.edges_matched)}, {"failed", double(S.edges_failed)}};
   });
   timed("match_faces", [&](StageReport& st) {

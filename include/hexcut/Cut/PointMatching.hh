@@ -28,9 +28,10 @@ double worst_sj_if_moved(Mesh& _m, VertexHandle _v, const Vec3& _to, const std::
 }
 }  // namespace detail
 
-template <class Mesh>
+/// `_patch_normal(p, patch)`: the tool's outward unit normal on `patch` nearest to p.
+template <class Mesh, class PatchNormal>
 void match_points(Mesh& _m, const BoundaryModelT<Mesh>& _bm, const Nages& _N, const CutSurface& _Q,
-                  const std::vector<unsigned char>& _remove, MatchState& _S) {
+                  const std::vector<unsigned char>& _remove, PatchNormal&& _patch_normal, MatchState& _S) {
   auto t0 = std::chrono::steady_clock::now();
   const double h = _bm.h;
   _S.target.resize(_Q.nodes.size());
@@ -38,6 +39,36 @@ void match_points(Mesh& _m, const BoundaryModelT<Mesh>& _bm, const Nages& _N, co
   _S.constraint.assign(_Q.nodes.size(), NodeConstraint{NodeConstraint::ToolPatch, -1, 0});
   _S.assigned.assign(_Q.nodes.size(), 0);
   _S.point_node.assign(_N.points.size(), -1);
+  // The tool patches that meet at each point (from the curves ending there): a good node has
+  // cut-surface quads facing each of them, i.e. it sits on the matching crease or corner of Q.
+  std::vector<std::vector<int>> point_patches(_N.points.size());
+  for (const auto& e : _N.edges)
+    for (int p : {e.p0, e.p1}) {
+      if (p < 0) continue;
+      auto& pp = point_patches[p];
+      for (int t : {e.tool_patch, e.side_patches[0], e.side_patches[1]})
+        if (t >= 0 && std::find(pp.begin(), pp.end(), t) == pp.end()) pp.push_back(t);
+    }
+  std::vector<Vec3> qn(_Q.quads.size());
+  for (std::size_t q = 0; q < _Q.quads.size(); ++q) {
+    const auto& v = _Q.quads[q];
+    qn[q] = detail::quad_normal(_m.point(v[0]), _m.point(v[1]), _m.point(v[2]), _m.point(v[3]));
+  }
+  std::vector<std::vector<int>> node_quads(_Q.nodes.size());
+  for (std::size_t q = 0; q < _Q.quads.size(); ++q)
+    for (auto v : _Q.quads[q]) node_quads[_Q.node_index[v.idx()]].push_back(int(q));
+  auto alignment = [&](int n, int p) {
+    const auto& pp = point_patches[p];
+    if (pp.empty()) return 1.0;
+    double sum = 0;
+    for (int t : pp) {
+      Vec3 m = _patch_normal(_N.points[p].p, t);
+      double best = -1;
+      for (int q : node_quads[n]) best = std::max(best, -qn[q].dot(m));
+      sum += best;
+    }
+    return sum / double(pp.size());
+  };
   // Points in a fixed order: boundary points first (they also anchor the curves), then corners.
   std::vector<int> order;
   for (std::size_t p = 0; p < _N.points.size(); ++p) if (_N.points[p].kind != NagesKind::gp) order.push_back(int(p));
@@ -45,7 +76,7 @@ void match_points(Mesh& _m, const BoundaryModelT<Mesh>& _bm, const Nages& _N, co
   for (int p : order) {
     const NagesPoint& np = _N.points[p];
     bool on_boundary = np.kind != NagesKind::gp;
-    struct Cand { int node; double worst, dist; };
+    struct Cand { int node; double worst, dist, cost = 0; };
     std::vector<Cand> cands;
     for (std::size_t i = 0; i < _Q.nodes.size(); ++i) {
       if (_S.assigned[i]) continue;
@@ -69,14 +100,15 @@ void match_points(Mesh& _m, const BoundaryModelT<Mesh>& _bm, const Nages& _N, co
       if (bi < 0 || best > 3 * h) continue;
       cands.push_back({bi, 0.0, best});
     }
-    // The paper's rule: best worst-adjacent quality after the move, among the nearest few.
-    std::sort(cands.begin(), cands.end(), [](const Cand& a, const Cand& b) { return a.dist < b.dist; });
+    // Cost = distance + 2h (1 - alignment): the right crease or corner of Q first, then the
+    // paper's rule among near-equals: the best worst-adjacent quality after the move.
+    for (auto& c : cands) c.cost = c.dist + 2.0 * h * (1.0 - alignment(c.node, p));
+    std::sort(cands.begin(), cands.end(), [](const Cand& a, const Cand& b) { return a.cost < b.cost; });
     if (cands.size() > 4) cands.resize(4);
     for (auto& c : cands) c.worst = detail::worst_sj_if_moved(_m, _Q.nodes[c.node], np.p, _remove);
-    // prefer the nearest unless another is clearly better in quality
     const Cand* pick = &cands[0];
     for (auto& c : cands)
-      if (c.worst > pick->worst + 0.25 && c.dist < pick->dist + 0.5 * h) pick = &c;
+      if (c.worst > pick->worst + 0.25 && c.cost < cands[0].cost + 0.25 * h) pick = &c;
     _S.point_node[p] = pick->node;
     _S.assigned[pick->node] = 1;
     _S.target[pick->node] = np.p;

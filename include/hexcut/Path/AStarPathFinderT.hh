@@ -4,7 +4,9 @@
 /// points on the curve and B the curve's end:
 ///   g(N) = g(O) + arc(Op, Np)            (progress along the curve)
 ///   h(N) = |Op N| + lambda |N Np| + arc(Np, B)
-/// lambda (Weights::lambda(), 3 in the paper) keeps the path close to the curve.
+/// lambda (Weights::lambda(), 3 in the paper) keeps the path close to the curve. g also adds the
+/// graph's per-edge extra cost (PathGraph::edge_extra), which edge matching uses to prefer the
+/// crease of the cut surface that has the curve's two side faces on its two sides.
 #include <hexcut/Path/PathGraph.hh>
 #include <hexcut/Weights/Weights.hh>
 #include <cmath>
@@ -44,7 +46,7 @@ public:
         if (!_g.edge_allowed[e] || closed[nb]) continue;
         if (nb != _r.to && !_g.usable(nb)) continue;
         auto pr = C.project_near(_g.pos[nb], s[o], win);
-        double gn = g[o] + std::abs(pr.s - s[o]);
+        double gn = g[o] + std::abs(pr.s - s[o]) + _g.extra(e);
         if (gn < g[nb]) {
           g[nb] = gn;
           s[nb] = pr.s;

@@ -16,7 +16,9 @@ struct PathGraph {
   std::vector<std::vector<std::pair<int, int>>> adj;  ///< per node: (neighbour, edge id)
   std::vector<unsigned char> blocked;                 ///< per node: used by another curve
   std::vector<unsigned char> edge_allowed;            ///< per edge id
+  std::vector<double> edge_extra;                     ///< per edge id: added cost (empty = none)
   bool usable(int _n) const { return !blocked[_n]; }
+  double extra(int _e) const { return edge_extra.empty() ? 0.0 : edge_extra[_e]; }
 };
 
 struct PathRequest {
