@@ -15,7 +15,10 @@ namespace hexcut {
 
 /// What a node is bound to while it moves.
 struct NodeConstraint {
-  enum Kind : unsigned char { Free = 0, Fixed, ToolPatch, ToolCurve, MeshPatch, MeshCurve };
+  /// NearBoundary: within a tolerance of the input boundary, not on it. Used for the inner twin of
+  /// a junction where intersection lines meet at a narrow angle: on the boundary its pillow
+  /// edge would run along a sharp edge and flatten the hex at the junction.
+  enum Kind : unsigned char { Free = 0, Fixed, ToolPatch, ToolCurve, MeshPatch, MeshCurve, NearBoundary };
   Kind kind = Free;
   int id = -1;      ///< patch or curve id (in the tool's or the mesh boundary's numbering)
   double s = 0.0;   ///< arc-length parameter on a curve (a hint for the next projection)

@@ -90,7 +90,13 @@ PillowResult pillow(Mesh& _m, const BoundaryModelT<Mesh>& _bm, const BKernel& _b
     R.constraint.push_back(_S.constraint[n]);
     R.active.push_back(1);
   }
-  for (std::size_t n = 0; n < _Q.nodes.size(); ++n) _m.set_point(_Q.nodes[n], inner[n]);
+  for (std::size_t n = 0; n < _Q.nodes.size(); ++n) {
+    _m.set_point(_Q.nodes[n], inner[n]);
+    // a matched junction on a sharp edge of the input: its inner twin may leave the boundary a little
+    if (_Q.rim_node[n] && _S.constraint[n].kind == NodeConstraint::Fixed &&
+        R.constraint[_Q.nodes[n].idx()].kind == NodeConstraint::MeshCurve)
+      R.constraint[_Q.nodes[n].idx()].kind = NodeConstraint::NearBoundary;  // keeps its curve id
+  }
   for (std::size_t q = 0; q < _Q.quads.size(); ++q) {
     const auto& qv = _Q.quads[q];
     typename Mesh::CellVertices cv;

@@ -34,6 +34,8 @@ public:
                        std::vector<NodeConstraint>& _c, const std::vector<unsigned char>& _active)
       : m_(_m), bm_(_bm), N_(_N), tk_(_tk), bk_(_bk), c_(_c), active_(_active) {}
 
+  double near_boundary_tol = 0.08;  ///< how far (x h) a NearBoundary node may leave the boundary
+
   /// Puts p on node v's entity (and updates the curve parameter hint in `_c`).
   Vec3 project(int _v, const Vec3& _p, NodeConstraint& _c) const {
     const double win = 3.0 * bm_.h;
@@ -42,6 +44,16 @@ public:
       case NodeConstraint::Fixed: return m_.point(VertexHandle(_v));
       case NodeConstraint::ToolPatch: return _c.id >= 0 ? tk_.closest_on_patch(_p, _c.id).point : tk_.closest(_p).point;
       case NodeConstraint::MeshPatch: return bk_.closest_on_patch(_p, _c.id).point;
+      case NodeConstraint::NearBoundary: {
+        // within a tube around its sharp curve, so the faces on both sides stay near their patches
+        const double tol = near_boundary_tol * bm_.h;
+        auto pr = bm_.sharp_curves[_c.id].project_near(_p, _c.s, win);
+        _c.s = pr.s;
+        Vec3 q = pr.point;
+        Vec3 d = _p - q;
+        double l = d.norm();
+        return l <= tol ? _p : Vec3(q + (tol / l) * d);
+      }
       case NodeConstraint::ToolCurve: {
         auto pr = N_.edges[_c.id].curve.project_near(_p, _c.s, win);
         _c.s = pr.s;
