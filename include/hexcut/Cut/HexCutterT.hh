@@ -29,6 +29,7 @@ struct CutOptions {
   PillowMode pillow = PillowMode::Auto;
   int smoothing_rings = 3;          ///< nodes within this many edges of the cut may move
   double delete_depth = 0.05;       ///< a hex goes when a node is deeper than this (x h) in the tool
+  double active_distance = 2.5;     ///< input nodes farther than this (x h) from the tool keep their coordinates
   SmoothingOptions smoothing;
   bool stop_after_nages = false;
   /// Called at the start of each stage (progress lines on the command line).
@@ -188,9 +189,17 @@ const CutReport& HexCutterT<Mesh, Traits>::cut(Mesh& _m, const ToolMesh& _tool) 
   });
 
   // ---- stage 4: pillow, then delete ----
+  const std::size_t nv_in = _m.n_vertices();
   PillowResult P = timed("pillow", [&](StageReport& st) {
     auto r = pillow(_m, bm, *bk, Q, S, del.remove, opt_.pillow, opt_.smoothing_rings);
-    st.counts = {{"new_hexes", double(r.n_new_hexes)}, {"new_nodes", double(r.n_new_nodes)}};
+    // Locality: input nodes farther than active_distance x h from the tool never move.
+    const double far2 = std::pow(opt_.active_distance * bm.h, 2);
+    std::size_t frozen = 0;
+    for (std::size_t v = 0; v < nv_in; ++v)
+      if (r.active[v] && tk->closest(_m.point(VertexHandle(int(v)))).sq_dist > far2) { r.active[v] = 0; ++frozen; }
+    st.counts.emplace_back("frozen_far", double(frozen));
+    st.counts.emplace_back("new_hexes", double(r.n_new_hexes));
+    st.counts.emplace_back("new_nodes", double(r.n_new_nodes));
     return r;
   });
   timed("delete", [&](StageReport& st) {
