@@ -33,3 +33,36 @@ add_test(NAME hexcut_install_consumer
     -DCONFIG=$<CONFIG>
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer_test.cmake)
 set_tests_properties(hexcut_install_consumer PROPERTIES TIMEOUT 900 LABELS packaging)
+
+# --- Command-line checks of the built programs (tests/cli/, scripts/) ---------------------------
+# They run build/examples/hexcut and hexcut-info, so they need HEXCUT_BUILD_EXAMPLES. Exit code 77
+# means "skipped" (no evaluator / no cases at test time).
+if(HEXCUT_BUILD_EXAMPLES)
+  find_program(HEXCUT_BASH bash REQUIRED)
+  find_program(HEXCUT_PYTHON3 python3 REQUIRED)
+  set(HEXCUT_SHARED_PATH ${PROJECT_SOURCE_DIR}/../shared CACHE PATH
+    "Folder with eval/ and cases/ for the command-line checks (registered only if present)")
+  set(_hexcut_shared ${HEXCUT_SHARED_PATH})
+
+  # Bad input files (written at test time): exit code 2, one line on stderr, no output left.
+  add_test(NAME hexcut_cli_bad_inputs
+    COMMAND ${HEXCUT_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_inputs.sh
+      $<TARGET_FILE:hexcut-info> $<TARGET_FILE:hexcut-cli> ${_hexcut_shared}/eval)
+  set_tests_properties(hexcut_cli_bad_inputs PROPERTIES TIMEOUT 600 LABELS cli SKIP_RETURN_CODE 77)
+
+  if(EXISTS ${_hexcut_shared}/eval/evaluate.py)
+    # hexcut-info --json vs ../shared/eval/evaluate.py on every case mesh (and a jittered copy).
+    add_test(NAME hexcut_info_vs_eval
+      COMMAND ${HEXCUT_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/check_info_vs_eval.py
+        --info $<TARGET_FILE:hexcut-info> --cases ${_hexcut_shared}/cases --eval ${_hexcut_shared}/eval)
+    set_tests_properties(hexcut_info_vs_eval PROPERTIES TIMEOUT 900 LABELS "cli;eval" SKIP_RETURN_CODE 77)
+  endif()
+
+  if(IS_DIRECTORY ${_hexcut_shared}/cases)
+    # hexcut --nages on every case, judged by scripts/check_nages.py against truth/features.json.
+    add_test(NAME hexcut_nages_cases
+      COMMAND ${HEXCUT_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/nages_cases.sh
+        $<TARGET_FILE:hexcut-cli> ${_hexcut_shared}/cases)
+    set_tests_properties(hexcut_nages_cases PROPERTIES TIMEOUT 900 LABELS "cli;eval" SKIP_RETURN_CODE 77)
+  endif()
+endif()
