@@ -62,6 +62,9 @@ void match_edges(const Mesh& _m, const BoundaryModelT<Mesh>& _bm, const Nages& _
       _S.assigned[n] = 1;
     }
   };
+  std::vector<std::vector<int>> node_quads(_Q.nodes.size());
+  for (std::size_t q = 0; q < _Q.quads.size(); ++q)
+    for (auto v : _Q.quads[q]) node_quads[_Q.node_index[v.idx()]].push_back(int(q));
   // quad normals, outward from the kept side (towards the tool)
   std::vector<Vec3> qn(_Q.quads.size());
   for (std::size_t q = 0; q < _Q.quads.size(); ++q) {
@@ -95,7 +98,11 @@ void match_edges(const Mesh& _m, const BoundaryModelT<Mesh>& _bm, const Nages& _
     r.from = from;
     r.to = to;
     r.h = _bm.h;
-    return _finder.find(G, r);
+    // tool edges may not turn inside a quad; if that leaves no path, allow it
+    G.node_faces = _N.edges[ei].kind == NagesKind::ge ? node_quads : std::vector<std::vector<int>>();
+    auto path = _finder.find(G, r);
+    if (path.empty() && !G.node_faces.empty()) { G.node_faces.clear(); path = _finder.find(G, r); }
+    return path;
   };
   // il first: they live on the rim and anchor the ge ends
   for (int pass = 0; pass < 2; ++pass) {

@@ -45,6 +45,7 @@ public:
       for (auto [nb, e] : _g.adj[o]) {
         if (!_g.edge_allowed[e] || closed[nb]) continue;
         if (nb != _r.to && !_g.usable(nb)) continue;
+        if (_g.turns_in_face(parent[o], o, nb)) continue;
         auto pr = C.project_near(_g.pos[nb], s[o], win);
         double gn = g[o] + std::abs(pr.s - s[o]) + _g.extra(e);
         if (gn < g[nb]) {

@@ -25,6 +25,7 @@ public:
       if (o == _r.to) break;
       for (auto [nb, e] : _g.adj[o]) {
         if (!_g.edge_allowed[e] || (nb != _r.to && !_g.usable(nb))) continue;
+        if (_g.turns_in_face(parent[o], o, nb)) continue;
         double w = (_g.pos[nb] - _g.pos[o]).norm() + 2.0 * _r.curve->project(_g.pos[nb]).dist + _g.extra(e);
         if (d[o] + w < d[nb]) { d[nb] = d[o] + w; parent[nb] = o; open.emplace(d[nb], nb); }
       }
