@@ -18,6 +18,7 @@
 #include <hexcut/Cut/Pillowing.hh>
 #include <hexcut/Cut/PointMatching.hh>
 #include <hexcut/Cut/Smoothing.hh>
+#include <cstdlib>
 #include <functional>
 #include <memory>
 
@@ -182,6 +183,19 @@ const CutReport& HexCutterT<Mesh, Traits>::cut(Mesh& _m, const ToolMesh& _tool) 
     match_edges(_m, bm, nages_, Q, finder, patch_normal, S);
     st.counts = {{"matched", double(S.edges_matched)}, {"failed", double(S.edges_failed)}};
   });
+  if (std::getenv("HEXCUT_DEBUG")) {
+    for (std::size_t p = 0; p < nages_.points.size(); ++p) {
+      int n = S.point_node[p];
+      Vec3 o = n >= 0 ? _m.point(Q.nodes[n]) : Vec3(0, 0, 0);
+      std::fprintf(stderr, "point %zu kind %d at (%g %g %g) -> node %d at (%g %g %g)\n", p, int(nages_.points[p].kind),
+                   nages_.points[p].p.x(), nages_.points[p].p.y(), nages_.points[p].p.z(), n, o.x(), o.y(), o.z());
+    }
+    for (std::size_t e = 0; e < nages_.edges.size(); ++e) {
+      std::fprintf(stderr, "edge %zu kind %d p0 %d p1 %d path", e, int(nages_.edges[e].kind), nages_.edges[e].p0, nages_.edges[e].p1);
+      for (int n : S.edge_nodes[e]) { Vec3 o = _m.point(Q.nodes[n]); std::fprintf(stderr, " (%.4g %.4g %.4g)", o.x(), o.y(), o.z()); }
+      std::fprintf(stderr, "\n");
+    }
+  }
   timed("match_faces", [&](StageReport& st) {
     FaceMatcher fm(weights_);
     fm.match(_m, Q, nages_, *tk, fg.face_patch, bm.h, S);

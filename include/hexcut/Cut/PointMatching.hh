@@ -101,14 +101,16 @@ void match_points(Mesh& _m, const BoundaryModelT<Mesh>& _bm, const Nages& _N, co
       cands.push_back({bi, 0.0, best});
     }
     // Cost = distance + 2h (1 - alignment): the right crease or corner of Q first, then the
-    // paper's rule among near-equals: the best worst-adjacent quality after the move.
+    // paper's rule among near-equals: the best worst-adjacent quality after the move. Only as a
+    // tie-break: here the matched node is pillowed (its twin moves, not it), so the quality of
+    // moving the node itself says little, and trusting it more picks nodes off the corner.
     for (auto& c : cands) c.cost = c.dist + 2.0 * h * (1.0 - alignment(c.node, p));
     std::sort(cands.begin(), cands.end(), [](const Cand& a, const Cand& b) { return a.cost < b.cost; });
     if (cands.size() > 4) cands.resize(4);
     for (auto& c : cands) c.worst = detail::worst_sj_if_moved(_m, _Q.nodes[c.node], np.p, _remove);
     const Cand* pick = &cands[0];
     for (auto& c : cands)
-      if (c.worst > pick->worst + 0.25 && c.cost < cands[0].cost + 0.25 * h) pick = &c;
+      if (c.worst > pick->worst + 0.1 && c.cost < cands[0].cost + 0.05 * h) pick = &c;
     _S.point_node[p] = pick->node;
     _S.assigned[pick->node] = 1;
     _S.target[pick->node] = np.p;
