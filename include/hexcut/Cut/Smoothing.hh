@@ -11,6 +11,7 @@
 #include <hexcut/Cut/Nages.hh>
 #include <hexcut/Quality/ScaledJacobian.hh>
 #include <chrono>
+#include <cmath>
 
 namespace hexcut {
 
@@ -124,6 +125,49 @@ private:
     m_.set_point(vh, old);
     return false;
   }
+  /// Soft-min energy of the node's hexes: sum over their corner and centre values of
+  /// exp(-k q). Smooth where the plain minimum has kinks, and dominated by the worst values.
+  double energy(VertexHandle _v) const {
+    double e = 0;
+    std::array<double, 9> q;
+    for (CellHandle c : m_.vertex_cells(_v)) {
+      auto p = m_.cell_points(c);
+      Quality::corner_values(p, q);
+      for (double x : q) e += std::exp(-8.0 * (x > 1e29 ? -1.0 : x));
+    }
+    return e;
+  }
+  /// Gradient descent on the soft-min energy; a step is kept only if the energy drops and
+  /// the local minimum does not.
+  bool descend(int _v, double _len, std::pair<double, double>& _cur) {
+    VertexHandle vh(_v);
+    const Vec3 x = m_.point(vh);
+    const double eps = 1e-3 * _len;
+    Vec3 g;
+    for (int k = 0; k < 3; ++k) {
+      Vec3 d = Vec3::Zero();
+      d[k] = eps;
+      m_.set_point(vh, x + d);
+      double ep = energy(vh);
+      m_.set_point(vh, x - d);
+      double em = energy(vh);
+      g[k] = (ep - em) / (2 * eps);
+    }
+    m_.set_point(vh, x);
+    double gn = g.norm();
+    if (!(gn > 0) || !std::isfinite(gn)) return false;
+    const double e0 = energy(vh);
+    for (double a : {0.3, 0.1, 0.03, 0.01}) {
+      NodeConstraint c = c_[_v];
+      Vec3 p = project(_v, x - (a * _len / gn) * g, c);
+      if (!p.allFinite()) continue;
+      m_.set_point(vh, p);
+      auto nw = local(vh);
+      if (nw.first >= _cur.first - 1e-12 && energy(vh) < e0 - 1e-12) { _cur = nw; c_[_v] = c; return true; }
+      m_.set_point(vh, x);
+    }
+    return false;
+  }
   std::size_t relax(int _v, int _sweep, const SmoothingOptions& _o) {
     VertexHandle vh(_v);
     auto cur = local(vh);
@@ -145,6 +189,9 @@ private:
     if (try_move(_v, avg, cur)) ++moved;
     else if (try_move(_v, 0.5 * (x + avg), cur)) ++moved;
     if (cur.first >= _o.target_min && _sweep > 0) return moved;
+    for (int it = 0; it < 3; ++it)
+      if (descend(_v, len, cur)) ++moved;
+      else break;
     // pattern search on the local minimum
     double step = 0.25 * len;
     static const Vec3 dirs[6] = {Vec3(1, 0, 0), Vec3(-1, 0, 0), Vec3(0, 1, 0), Vec3(0, -1, 0), Vec3(0, 0, 1), Vec3(0, 0, -1)};
