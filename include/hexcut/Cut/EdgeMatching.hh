@@ -130,9 +130,32 @@ void match_edges(const Mesh& _m, const BoundaryModelT<Mesh>& _bm, const Nages& _
         std::array<int, 3> anc;
         std::array<double, 3> s;
         bool good = true;
+        // anchors on the crease that faces the curve's side patches, as points are matched
+        auto anchor = [&](const Vec3& p) {
+          int best = -1;
+          double bc = 1e300;
+          for (std::size_t n = 0; n < _Q.nodes.size(); ++n) {
+            if (_S.assigned[n] || !ok(int(n))) continue;
+            double d = (G.pos[n] - p).norm();
+            if (d > 2.5 * _bm.h) continue;
+            double align = 1.0;
+            if (!il && E.side_patches[0] >= 0 && E.side_patches[1] >= 0) {
+              align = 0;
+              for (int t : E.side_patches) {
+                Vec3 m = _patch_normal(p, t);
+                double b = -1;
+                for (int q : node_quads[n]) b = std::max(b, -qn[q].dot(m));
+                align += 0.5 * b;
+              }
+            }
+            double c = d + 2.0 * _bm.h * (1.0 - align);
+            if (c < bc) { bc = c; best = int(n); }
+          }
+          return best >= 0 ? best : detail::nearest_node(_m, _Q, _S, p, ok);
+        };
         for (int k = 0; k < 3; ++k) {
           Vec3 p = C.at(L * k / 3.0);
-          anc[k] = detail::nearest_node(_m, _Q, _S, p, ok);
+          anc[k] = anchor(p);
           if (anc[k] < 0) { good = false; break; }
           s[k] = C.project(G.pos[anc[k]]).s;
           _S.assigned[anc[k]] = 1;  // reserve it from the other legs

@@ -18,7 +18,7 @@ class RegionFaceMatcherT {
 public:
   RegionFaceMatcherT() = default;
   explicit RegionFaceMatcherT(const Weights& _w) : w_(_w) {}
-  int smoothing_iterations = 8;
+  int smoothing_iterations = 60;  // enough for a harmonic-like spread from the matched curves
 
   template <class Mesh, class Kernel>
   void match(const Mesh& _m, const CutSurface& _Q, const Nages& _N, const Kernel& _K,
