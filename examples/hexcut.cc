@@ -88,7 +88,7 @@ struct CliTraits : hexcut::DefaultCutTraits {
 
 int main(int argc, char** argv) {
   Args args = parse(argc, argv);
-  bool wrote_output = false;
+  bool wrote_output = false, wrote_nages = false;
   try {
     hexcut::MeshData in = hexcut::read_mesh(args.input);
     hexcut::ToolMesh tool = hexcut::read_tool(args.tool);
@@ -106,7 +106,7 @@ int main(int argc, char** argv) {
     hexcut::HexCutterT<hexcut::HexMesh, CliTraits> cutter(hexcut::RuntimeWeights{args.lambda, args.a}, opt);
     const hexcut::CutReport& rep = cutter.cut(mesh, tool);
 
-    if (!args.nages.empty()) hexcut::write_nages_vtk(args.nages, cutter.nages(), tool);
+    if (!args.nages.empty()) { hexcut::write_nages_vtk(args.nages, cutter.nages(), tool); wrote_nages = true; }
     if (!args.output.empty()) {
       if (rep.unchanged) {
         if (!args.quiet) std::fprintf(stderr, "hexcut: notice: %s\n", rep.notice.c_str());
@@ -122,7 +122,9 @@ int main(int argc, char** argv) {
                   rep.n_hex_out, rep.quality.min, rep.quality.avg, rep.quality.inverted, rep.seconds_total);
     return 0;
   } catch (const std::exception& e) {
-    if (wrote_output) std::remove(args.output.c_str());  // never leave a result of a failed run
+    // never leave a result of a failed run
+    if (wrote_output) std::remove(args.output.c_str());
+    if (wrote_nages) std::remove(args.nages.c_str());
     std::string msg = e.what();
     for (auto& c : msg) if (c == '\n') c = ' ';
     std::fprintf(stderr, "hexcut: %s\n", msg.c_str());
