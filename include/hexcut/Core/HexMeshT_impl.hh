@@ -140,34 +140,39 @@ void HexMeshT<Traits>::update_topology() {
     std::vector<int> fill(ve_off_.begin(), ve_off_.end() - 1);
     for (int e = 0; e < ne; ++e) for (auto v : edges_[e]) ve_[fill[v.idx()]++] = EdgeHandle(e);
   }
-  // ---- edge -> faces (through the cells' local face/edge incidence) ----
-  // Local edge l of a hex lies on exactly two local faces.
-  static const std::array<std::array<int, 2>, 12> edge_local_faces = [LF, LE] {
-    std::array<std::array<int, 2>, 12> r{};
-    for (int l = 0; l < 12; ++l) {
-      int k = 0;
-      for (int f = 0; f < 6; ++f) {
-        int hit = 0;
-        for (int i = 0; i < 4; ++i) hit += (LF[f][i] == LE[l][0]) + (LF[f][i] == LE[l][1]);
-        if (hit == 2) r[l][k++] = f;
+  // ---- edge -> faces: each unique face lists its four edges once (from its owner cell's
+  // local edges), so a counting pass builds the CSR without sorting ----
+  static const std::array<std::array<int, 4>, 6> face_local_edges = [LF, LE] {
+    std::array<std::array<int, 4>, 6> r{};
+    for (int f = 0; f < 6; ++f)
+      for (int i = 0; i < 4; ++i) {
+        int a = LF[f][i], b = LF[f][(i + 1) % 4];
+        for (int l = 0; l < 12; ++l)
+          if ((LE[l][0] == a && LE[l][1] == b) || (LE[l][0] == b && LE[l][1] == a)) r[f][i] = l;
       }
-    }
     return r;
   }();
-  std::vector<std::pair<int, int>> efp;  // (edge, face) pairs, deduplicated
-  efp.reserve(std::size_t(nc) * 24);
+  std::vector<std::pair<int, int>> face_owner(nf);  // (cell, local face) of each face's first cell
   for (int c = 0; c < nc; ++c) {
     if (cell_deleted_[c]) continue;
-    for (int l = 0; l < 12; ++l)
-      for (int k = 0; k < 2; ++k) efp.emplace_back(cell_edges_[c][l].idx(), cell_faces_[c][edge_local_faces[l][k]].idx());
+    for (int l = 0; l < 6; ++l) {
+      int f = cell_faces_[c][l].idx();
+      if (face_cells_[f][0].idx() == c) face_owner[f] = {c, l};
+    }
   }
-  std::sort(efp.begin(), efp.end());
-  efp.erase(std::unique(efp.begin(), efp.end()), efp.end());
   ef_off_.assign(ne + 1, 0);
-  for (auto& p : efp) ++ef_off_[p.first];
+  for (int f = 0; f < nf; ++f)
+    for (int i = 0; i < 4; ++i) ++ef_off_[cell_edges_[face_owner[f].first][face_local_edges[face_owner[f].second][i]].idx()];
   detail::csr_offsets(ef_off_);
-  ef_.resize(efp.size());
-  for (std::size_t i = 0; i < efp.size(); ++i) ef_[i] = FaceHandle(efp[i].second);
+  ef_.resize(std::size_t(ef_off_[ne]));
+  {
+    std::vector<int> fill(ef_off_.begin(), ef_off_.end() - 1);
+    for (int f = 0; f < nf; ++f)
+      for (int i = 0; i < 4; ++i) {
+        int e = cell_edges_[face_owner[f].first][face_local_edges[face_owner[f].second][i]].idx();
+        ef_[fill[e]++] = FaceHandle(f);
+      }
+  }
 
   // ---- boundary flags ----
   edge_boundary_.assign(ne, 0);

@@ -91,9 +91,22 @@ public:
       if (active_[v.idx()] && c_[v.idx()].kind != NodeConstraint::Fixed && !m_.vertex_cells(v).empty()) nodes.push_back(v.idx());
     R.n_active = nodes.size();
     R.min_before = global_min(nodes);
+    // Only nodes next to a move of the previous sweep are visited again: the work shrinks to
+    // the few places still improving.
+    std::vector<unsigned char> dirty(m_.n_vertices(), 0), next(m_.n_vertices(), 0);
+    for (int v : nodes) dirty[v] = 1;
     for (int sweep = 0; sweep < _o.max_sweeps; ++sweep) {
       std::size_t moves = 0;
-      for (int v : nodes) moves += relax(v, sweep, _o);
+      for (int v : nodes) {
+        if (!dirty[v]) continue;
+        std::size_t k = relax(v, sweep, _o);
+        if (k == 0) continue;
+        moves += k;
+        next[v] = 1;
+        for (EdgeHandle e : m_.vertex_edges(VertexHandle(v))) next[m_.edge_other(e, VertexHandle(v)).idx()] = 1;
+      }
+      dirty.swap(next);
+      std::fill(next.begin(), next.end(), 0);
       R.sweeps = sweep + 1;
       R.moves += moves;
       if (moves == 0) break;
