@@ -25,7 +25,6 @@ public:
              const std::vector<int>& _tool_face_patch, double _h, MatchState& _S) const {
     auto t0 = std::chrono::steady_clock::now();
     (void)_N;
-    (void)_h;
     // edges on a matched curve separate regions
     std::vector<unsigned char> cut(_Q.edges.size(), 0);
     for (std::size_t e = 0; e < _Q.edges.size(); ++e) {
@@ -83,13 +82,17 @@ public:
       free_nodes.push_back(int(n));
     }
     for (int it = 0; it < smoothing_iterations; ++it) {
+      double max_move = 0;
       for (int n : free_nodes) {
         Vec3 avg(0, 0, 0);
         int k = 0;
         for (int e : _Q.node_edges[n]) { avg += _S.target[_Q.other(e, n)]; ++k; }
         if (k == 0) continue;
-        _S.target[n] = _K.closest_on_patch(avg / double(k), npatch[n]).point;
+        Vec3 p = _K.closest_on_patch(avg / double(k), npatch[n]).point;
+        max_move = std::max(max_move, (p - _S.target[n]).norm());
+        _S.target[n] = p;
       }
+      if (max_move < 1e-3 * _h) break;  // settled
     }
     _S.seconds_faces = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }

@@ -133,7 +133,9 @@ private:
     if ((p - old).squaredNorm() < 1e-24 * bm_.h * bm_.h) return false;
     m_.set_point(vh, p);
     auto nw = local(vh);
-    bool better = nw.first >= _cur.first - 1e-12 && (nw.first > _cur.first + 1e-9 || nw.second > _cur.second + 1e-9);
+    // better: a higher minimum, or the same minimum and a clearly higher sum (tiny gains on
+    // the sum would keep every node creeping for all sweeps)
+    bool better = nw.first >= _cur.first - 1e-12 && (nw.first > _cur.first + 1e-6 || nw.second > _cur.second + 1e-3);
     if (better) { _cur = nw; c_[_v] = c; return true; }
     m_.set_point(vh, old);
     return false;
