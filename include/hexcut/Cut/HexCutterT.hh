@@ -205,7 +205,20 @@ const CutReport& HexCutterT<Mesh, Traits>::cut(Mesh& _m, const ToolMesh& _tool) 
   // ---- stage 4: pillow, then delete ----
   const std::size_t nv_in = _m.n_vertices();
   PillowResult P = timed("pillow", [&](StageReport& st) {
-    auto r = pillow(_m, bm, *bk, Q, S, del.remove, opt_.pillow, opt_.smoothing_rings);
+    // the angle between the curves leaving a NAGES point, from their tangents at that end
+    auto narrow = [&](int p) {
+      std::vector<Vec3> dirs;
+      for (const auto& e : nages_.edges) {
+        if (e.curve.length() <= 0) continue;
+        if (e.p0 == p) dirs.push_back(e.curve.tangent(0.0));
+        if (e.p1 == p) dirs.push_back(-e.curve.tangent(e.curve.length()));
+      }
+      for (std::size_t i = 0; i < dirs.size(); ++i)
+        for (std::size_t j = i + 1; j < dirs.size(); ++j)
+          if (dirs[i].dot(dirs[j]) > std::cos(40.0 * M_PI / 180.0)) return true;
+      return false;
+    };
+    auto r = pillow(_m, bm, *bk, Q, S, del.remove, opt_.pillow, opt_.smoothing_rings, narrow);
     // Locality: input nodes farther than active_distance x h from the tool never move.
     const double far2 = std::pow(opt_.active_distance * bm.h, 2);
     std::size_t frozen = 0;

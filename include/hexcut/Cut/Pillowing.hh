@@ -35,9 +35,12 @@ Vec3 project_on_boundary(const BoundaryModelT<Mesh>& _bm, const BKernel& _bk, co
 }
 }  // namespace detail
 
-template <class Mesh, class BKernel>
+/// `_narrow_junction(point)`: whether intersection lines meet at NAGES point `point` at a
+/// narrow angle.
+template <class Mesh, class BKernel, class Narrow>
 PillowResult pillow(Mesh& _m, const BoundaryModelT<Mesh>& _bm, const BKernel& _bk, const CutSurface& _Q,
-                    const MatchState& _S, const std::vector<unsigned char>& _remove, PillowMode _mode, int _rings = 3) {
+                    const MatchState& _S, const std::vector<unsigned char>& _remove, PillowMode _mode, int _rings,
+                    Narrow&& _narrow_junction) {
   auto t0 = std::chrono::steady_clock::now();
   PillowResult R;
   const std::size_t nv0 = _m.n_vertices();
@@ -92,9 +95,11 @@ PillowResult pillow(Mesh& _m, const BoundaryModelT<Mesh>& _bm, const BKernel& _b
   }
   for (std::size_t n = 0; n < _Q.nodes.size(); ++n) {
     _m.set_point(_Q.nodes[n], inner[n]);
-    // a matched junction on a sharp edge of the input: its inner twin may leave the boundary a little
+    // A junction on a sharp edge of the input where the intersection lines meet at a narrow
+    // angle (a chamfer running out): its inner twin may leave the boundary a little, else
+    // its pillow edge runs along the sharp edge and flattens the hex there.
     if (_Q.rim_node[n] && _S.constraint[n].kind == NodeConstraint::Fixed &&
-        R.constraint[_Q.nodes[n].idx()].kind == NodeConstraint::MeshCurve)
+        R.constraint[_Q.nodes[n].idx()].kind == NodeConstraint::MeshCurve && _narrow_junction(_S.constraint[n].id))
       R.constraint[_Q.nodes[n].idx()].kind = NodeConstraint::NearBoundary;  // keeps its curve id
   }
   for (std::size_t q = 0; q < _Q.quads.size(); ++q) {
