@@ -1,15 +1,17 @@
 #pragma once
 /// \file FaceMatching.hh
-/// Stage 2c: the quads of the cut surface Q, split into regions by the matched curves, each get
-/// a tool patch; their free nodes are projected onto it and then smoothed on it (Laplacian,
+/// Stage 2c: the quads of the cut surface Q get their tool patch by the paper's advancing front
+/// (score fe = |1 - 2 theta / pi| a^(-dis), a = Weights::a()) from the matched curves, bounded by
+/// them; their free nodes are projected onto it and then smoothed on it (Laplacian,
 /// re-projected), as the paper does after its advancing front.
 ///
 /// FaceMatcher concept: `void match(const Mesh&, const CutSurface&, const Nages&, const Kernel&,
-/// const std::vector<int>& tool_face_patch, double h, MatchState&) const`.
+/// const std::vector<int>& tool_face_patch, FaceNormal tool_face_normal, double h, MatchState&) const`.
 #include <hexcut/Cut/Matching.hh>
 #include <hexcut/Weights/Weights.hh>
 #include <chrono>
 #include <map>
+#include <queue>
 
 namespace hexcut {
 
@@ -20,11 +22,11 @@ public:
   explicit RegionFaceMatcherT(const Weights& _w) : w_(_w) {}
   int smoothing_iterations = 60;  // enough for a harmonic-like spread from the matched curves
 
-  template <class Mesh, class Kernel>
+  /// `_tool_face_normal(face)`: the tool's outward unit normal of a face.
+  template <class Mesh, class Kernel, class FaceNormal>
   void match(const Mesh& _m, const CutSurface& _Q, const Nages& _N, const Kernel& _K,
-             const std::vector<int>& _tool_face_patch, double _h, MatchState& _S) const {
+             const std::vector<int>& _tool_face_patch, FaceNormal&& _tool_face_normal, double _h, MatchState& _S) const {
     auto t0 = std::chrono::steady_clock::now();
-    (void)_N;
     // edges on a matched curve separate regions
     std::vector<unsigned char> cut(_Q.edges.size(), 0);
     for (std::size_t e = 0; e < _Q.edges.size(); ++e) {
@@ -47,12 +49,57 @@ public:
       }
       ++nr;
     }
-    // each region takes the tool patch nearest to most of its area
+    // The paper's advancing front: from the quads beside the matched curves, grow each curve's
+    // side patches over the uncut quad edges, always taking the candidate (quad, patch) with
+    // the largest fe = |1 - 2 theta / pi| * a^(-dis): theta the angle between the quad and the
+    // patch, dis the quad's distance to the patch in h. A quad keeps the first patch it gets.
+    std::vector<Vec3> qn(_Q.quads.size()), qc(_Q.quads.size());
+    for (std::size_t q = 0; q < _Q.quads.size(); ++q) {
+      const auto& v = _Q.quads[q];
+      qn[q] = detail::quad_normal(_m.point(v[0]), _m.point(v[1]), _m.point(v[2]), _m.point(v[3]));
+      qc[q] = 0.25 * (_m.point(v[0]) + _m.point(v[1]) + _m.point(v[2]) + _m.point(v[3]));
+    }
+    auto fe = [&](int q, int patch) {
+      auto c = _K.closest_on_patch(qc[q], patch);
+      if (c.face < 0) return -1.0;
+      auto n = _tool_face_normal(c.face);
+      double cos_t = std::clamp(-qn[q].dot(n), -1.0, 1.0);
+      double theta = std::acos(cos_t);
+      return std::abs(1.0 - 2.0 * theta / M_PI) * (cos_t > 0 ? 1.0 : 0.0) * std::pow(w_.a(), -std::sqrt(c.sq_dist) / _h);
+    };
+    struct Cand { double score; int quad, patch; bool operator<(const Cand& o) const { return score < o.score || (score == o.score && quad > o.quad); } };
+    std::priority_queue<Cand> front;
+    std::vector<int> qpatch(_Q.quads.size(), -1);
+    for (std::size_t ei = 0; ei < _N.edges.size(); ++ei) {
+      const auto& E = _N.edges[ei];
+      std::vector<int> patches;
+      if (E.kind == NagesKind::il && E.tool_patch >= 0) patches.push_back(E.tool_patch);
+      for (int t : E.side_patches) if (t >= 0) patches.push_back(t);
+      if (ei >= _S.edge_nodes.size()) continue;
+      const auto& path = _S.edge_nodes[ei];
+      for (std::size_t k = 1; k < path.size(); ++k)
+        for (int e : _Q.node_edges[path[k - 1]]) {
+          if (_Q.other(e, path[k - 1]) != path[k]) continue;
+          for (int q : _Q.edge_quads[e])
+            for (int t : patches) front.push({fe(q, t), q, t});
+        }
+    }
+    while (!front.empty()) {
+      Cand c = front.top();
+      front.pop();
+      if (qpatch[c.quad] >= 0 || c.score < 0) continue;
+      qpatch[c.quad] = c.patch;
+      for (int e : _Q.quad_edges[c.quad]) {
+        if (cut[e]) continue;
+        for (int o : _Q.edge_quads[e]) if (qpatch[o] < 0) front.push({fe(o, c.patch), o, c.patch});
+      }
+    }
+    // Quads no front reached (a region with no matched curve: a tool face wholly inside):
+    // each region takes the tool patch nearest to most of its area.
     std::vector<std::map<int, double>> votes(nr);
     for (std::size_t q = 0; q < _Q.quads.size(); ++q) {
-      Vec3 c(0, 0, 0);
-      for (auto v : _Q.quads[q]) c += _m.point(v) / 4.0;
-      auto cl = _K.closest(c);
+      if (qpatch[q] >= 0) continue;
+      auto cl = _K.closest(qc[q]);
       int p = cl.face >= 0 ? _tool_face_patch[cl.face] : -1;
       const auto& qv = _Q.quads[q];
       double area = 0.5 * (_m.point(qv[2]) - _m.point(qv[0])).cross(_m.point(qv[3]) - _m.point(qv[1])).norm();
@@ -64,7 +111,7 @@ public:
       for (auto& [p, w] : votes[r]) if (w > best) { best = w; rpatch[r] = p; }
     }
     _S.quad_patch.assign(_Q.quads.size(), -1);
-    for (std::size_t q = 0; q < _Q.quads.size(); ++q) _S.quad_patch[q] = rpatch[region[q]];
+    for (std::size_t q = 0; q < _Q.quads.size(); ++q) _S.quad_patch[q] = qpatch[q] >= 0 ? qpatch[q] : rpatch[region[q]];
     _S.regions = std::size_t(nr);
     // free nodes: project onto their region's patch, then smooth on it
     std::vector<int> npatch(_Q.nodes.size(), -1);

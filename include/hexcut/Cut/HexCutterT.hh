@@ -198,7 +198,11 @@ const CutReport& HexCutterT<Mesh, Traits>::cut(Mesh& _m, const ToolMesh& _tool) 
   }
   timed("match_faces", [&](StageReport& st) {
     FaceMatcher fm(weights_);
-    fm.match(_m, Q, nages_, *tk, fg.face_patch, bm.h, S);
+    auto face_normal = [&](int f) {
+      auto n = normals.normal(ToolMesh::FaceHandle(f));
+      return Vec3(n[0], n[1], n[2]);
+    };
+    fm.match(_m, Q, nages_, *tk, fg.face_patch, face_normal, bm.h, S);
     st.counts = {{"regions", double(S.regions)}, {"quads", double(Q.quads.size())}};
   });
 
