@@ -20,3 +20,16 @@ foreach(src ${_examples})
   string(REPLACE "_" "-" name ${name})
   hexcut_add_example(${name} ${src})
 endforeach()
+
+# Every example also runs in CI (ctest, from the source root so their default data paths resolve).
+if(HEXCUT_BUILD_TESTS)
+  add_test(NAME example_readme COMMAND readme-example examples/data/plate.vtk examples/data/cylinder.stl
+           ${CMAKE_CURRENT_BINARY_DIR}/readme WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  add_test(NAME example_custom_policies COMMAND custom-policies WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(example_custom_policies PROPERTIES ENVIRONMENT OUT_DIR=${CMAKE_CURRENT_BINARY_DIR})
+  add_test(NAME example_hexcut_demo COMMAND hexcut-cli examples/data/plate.vtk examples/data/cylinder.stl
+           -o ${CMAKE_CURRENT_BINARY_DIR}/demo.vtk --report ${CMAKE_CURRENT_BINARY_DIR}/demo.json
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  add_test(NAME example_hexcut_info COMMAND hexcut-info examples/data/plate.vtk examples/data/cylinder.stl --json
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endif()

@@ -81,6 +81,18 @@ public:
     return d;
   }
 
+  /// Points every ~_spacing of arc length, ends included (a closed curve's start not repeated).
+  std::vector<Vec3> samples(double _spacing) const {
+    const double L = length();
+    int n = std::max(closed_ ? 3 : 1, int(std::ceil(L / std::max(_spacing, 1e-300))));
+    std::vector<Vec3> out;
+    for (int k = 0; k <= n; ++k) {
+      if (closed_ && k == n) break;
+      out.push_back(at(L * k / n));
+    }
+    return out;
+  }
+
   /// The piece between parameters _a and _b (_a < _b; on a closed curve _b may exceed length()).
   Curve sub(double _a, double _b) const {
     std::vector<Vec3> out{at(_a)};

@@ -123,6 +123,9 @@ const CutReport& HexCutterT<Mesh, Traits>::cut(Mesh& _m, const ToolMesh& _tool) 
     report_.nages_f = nages_.count(NagesKind::f);
     st.counts = {{"gp", double(report_.nages_gp)}, {"ip", double(report_.nages_ip)}, {"ge", double(report_.nages_ge)},
                  {"il", double(report_.nages_il)}, {"f", double(report_.nages_f)}};
+    double dev = 0;
+    for (const auto& e : nages_.edges) dev = std::max(dev, e.spline_deviation);
+    st.counts.emplace_back("spline_max_deviation_h", bm.h > 0 ? dev / bm.h : 0.0);
   });
   auto finish = [&] {
     report_.n_hex_out = _m.n_cells();

@@ -9,6 +9,7 @@
 ///    and split wherever the tool patch or the mesh patch on either side changes (junctions);
 ///  - faces: the tool patches that reach inside the mesh, minus those lying on the mesh boundary.
 /// Every point records the mesh element it came from, for point matching.
+#include <hexcut/Cut/BSpline.hh>
 #include <hexcut/Cut/BoundaryModel.hh>
 #include <hexcut/Cut/Curve.hh>
 #include <hexcut/Tool/FeatureGraph.hh>
@@ -36,7 +37,9 @@ struct NagesPoint {
 };
 
 struct NagesEdge {
-  Curve curve;
+  Curve curve;             ///< the exact polyline (on the tessellated tool); matching follows it
+  BSplineCurve spline;     ///< its interpolating cubic B-spline fit (arc length, h/4 samples)
+  double spline_deviation = 0; ///< largest distance of the fit from the polyline
   NagesKind kind = NagesKind::il;
   int p0 = -1, p1 = -1;    ///< end points (indices into points); -1 on a closed curve
   int tool_patch = -1;     ///< il: the tool patch it bounds
@@ -307,6 +310,15 @@ Nages compute_nages(const Mesh& _m, const BoundaryModelT<Mesh>& _bm, const ToolM
     }
     if (on_boundary) { N.excluded_patches.push_back(p); continue; }
     N.faces.push_back(NagesFace{p, patch_faces[p]});
+  }
+  // every edge as an interpolating B-spline
+  for (auto& e : N.edges) {
+    if (e.curve.length() <= 0) continue;
+    auto pts = e.curve.samples(0.25 * h);
+    e.spline = BSplineCurve(pts, e.curve.closed());
+    double dev = 0;
+    for (const auto& q : e.curve.points()) dev = std::max(dev, e.spline.project(q).dist);
+    e.spline_deviation = dev;
   }
   N.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return N;
