@@ -33,6 +33,10 @@ target_include_directories(hexcut INTERFACE
 # whichever OpenMesh target the consumer's OpenMesh provides.
 target_link_libraries(hexcut INTERFACE Eigen3::Eigen
   $<BUILD_INTERFACE:hexcut_openmesh> $<INSTALL_INTERFACE:hexcut::openmesh>)
+if(HEXCUT_WITH_TBB)
+  target_link_libraries(hexcut INTERFACE TBB::tbb)
+  target_compile_definitions(hexcut INTERFACE HEXCUT_WITH_TBB)
+endif()
 # OpenMesh's headers need this to pull in their template bodies.
 target_compile_definitions(hexcut INTERFACE _USE_MATH_DEFINES)
 

@@ -8,3 +8,12 @@ find_package(CGAL REQUIRED)
 
 include(hexcut_openmesh_shim)
 hexcut_openmesh_shim(hexcut_openmesh)
+
+# oneTBB is optional: with it the parallel loops of hexcut (Core/Parallel.hh) run on all cores.
+find_package(TBB QUIET)
+if(TBB_FOUND AND TARGET TBB::tbb)
+  set(HEXCUT_WITH_TBB_DEFAULT ON)
+else()
+  set(HEXCUT_WITH_TBB_DEFAULT OFF)
+endif()
+option(HEXCUT_WITH_TBB "Parallel loops with oneTBB" ${HEXCUT_WITH_TBB_DEFAULT})

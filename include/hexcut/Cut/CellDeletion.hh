@@ -6,6 +6,7 @@
 /// the evaluator's closed-boundary check both need a manifold surface. The cells are actually
 /// removed after pillowing, by delete_marked_cells().
 #include <hexcut/Core/HexMeshT.hh>
+#include <hexcut/Core/Parallel.hh>
 #include <chrono>
 
 namespace hexcut {
@@ -71,7 +72,7 @@ CellDeletionResult classify_cells(const Mesh& _m, Depth&& _depth_of, double _dep
   CellDeletionResult R;
   R.remove.assign(_m.n_cells_storage(), 0);
   std::vector<unsigned char> deep(_m.n_vertices(), 0);
-  for (VertexHandle v : _m.vertices()) deep[v.idx()] = _depth_of(_m.point(v)) > _depth;
+  parallel_for(_m.n_vertices(), [&](std::size_t v) { deep[v] = _depth_of(_m.point(VertexHandle(int(v)))) > _depth; });
   for (CellHandle c : _m.cells()) {
     bool in = false;
     for (VertexHandle v : _m.cell_vertices(c)) in = in || deep[v.idx()];

@@ -8,6 +8,7 @@
 /// \tparam Mesh   a HexMeshT
 /// \tparam Traits a policy bundle (see CutTraits.hh): Kernel<ToolMesh>, PathFinder<Weights>,
 ///                FaceMatcher<Weights>, Quality, Weights.
+#include <hexcut/Core/Parallel.hh>
 #include <hexcut/Cut/CellDeletion.hh>
 #include <hexcut/Cut/CutReport.hh>
 #include <hexcut/Cut/CutSurface.hh>
@@ -74,9 +75,11 @@ private:
     }
   }
   static QualityStats mesh_quality(const Mesh& _m, std::vector<double>* _values = nullptr) {
-    std::vector<double> v;
-    v.reserve(_m.n_cells());
-    for (CellHandle c : _m.cells()) v.push_back(Quality::evaluate(_m.cell_points(c)));
+    std::vector<CellHandle> cells;
+    cells.reserve(_m.n_cells());
+    for (CellHandle c : _m.cells()) cells.push_back(c);
+    std::vector<double> v(cells.size());
+    parallel_for(cells.size(), [&](std::size_t i) { v[i] = Quality::evaluate(_m.cell_points(cells[i])); });
     auto s = quality_stats_from_values(v);
     if (_values) _values->swap(v);
     return s;
