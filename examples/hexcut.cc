@@ -5,6 +5,7 @@
 // the output is mesh minus tool, whose new boundary matches the tool's corners, edges and faces.
 // Bad input: exit code 2 and one line on stderr, no output file.
 #include <hexcut/Cut/WriteNages.hh>
+#include <hexcut/IO/WriteVTK.hh>
 #include <hexcut/hexcut.hh>
 #include <cmath>
 #include <cstdio>
@@ -79,6 +80,14 @@ void write_text(const std::string& _path, const std::string& _text) {
   if (std::rename(tmp.c_str(), _path.c_str()) != 0) throw hexcut::IoError(_path, "", "cannot write the report");
 }
 
+// --binary picks binary legacy VTK; other formats by extension.
+void write_output(const Args& _a, const hexcut::MeshData& _d) {
+  const std::string& p = _a.output;
+  bool vtk = p.size() >= 4 && (p.compare(p.size() - 4, 4, ".vtk") == 0 || p.compare(p.size() - 4, 4, ".VTK") == 0);
+  if (_a.binary && vtk) hexcut::write_vtk(p, _d, true);
+  else hexcut::write_mesh(p, _d);
+}
+
 // The command line picks the weights at run time.
 struct CliTraits : hexcut::DefaultCutTraits {
   using Weights = hexcut::RuntimeWeights;
@@ -110,9 +119,9 @@ int main(int argc, char** argv) {
     if (!args.output.empty()) {
       if (rep.unchanged) {
         if (!args.quiet) std::fprintf(stderr, "hexcut: notice: %s\n", rep.notice.c_str());
-        hexcut::write_mesh(args.output, in);
+        write_output(args, in);
       } else {
-        hexcut::write_mesh(args.output, hexcut::to_data(mesh));
+        write_output(args, hexcut::to_data(mesh));
       }
       wrote_output = true;
     }
