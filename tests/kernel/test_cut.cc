@@ -300,3 +300,61 @@ TEST_CASE("cut: policies: the overridden members are the ones called") {
   CHECK(a.min_sj == b.min_sj);
   CHECK(a.avg_sj == b.avg_sj);
 }
+
+// ---- degenerate configurations, decided by exact predicates and carried through to a valid mesh ----
+namespace {
+CaseInput grid10_with_box(const Vec3& lo, const Vec3& hi) { return {make_grid(10, 10, 10), hexcut_test::make_cube(lo, hi)}; }
+const Nages& nages_of(const CaseInput& in, HexCutterT<HexMesh, DefaultCutTraits>& cutter) {
+  HexMesh m = to_mesh(in.grid);
+  ToolMesh tool = hexcut_test::to_mesh(in.tool);
+  cutter.options().stop_after_nages = true;
+  cutter.cut(m, tool);
+  return cutter.nages();
+}
+}  // namespace
+
+TEST_CASE("degenerate: tool corner on a mesh node, tool faces on grid planes, tool edges along mesh edges") {
+  CaseInput in = grid10_with_box(Vec3(0.6, 0.6, 0.6), Vec3(1.5, 1.5, 1.5));
+  HexCutterT<HexMesh, DefaultCutTraits> cutter;
+  const Nages& N = nages_of(in, cutter);
+  CHECK(N.count(NagesKind::gp) == 1);
+  CHECK(N.count(NagesKind::ip) == 6);
+  CHECK(N.count(NagesKind::ge) == 3);
+  CHECK(N.count(NagesKind::il) == 6);
+  CHECK(N.count(NagesKind::f) == 3);
+  bool corner = false;
+  for (auto& p : N.points) corner |= p.kind == NagesKind::gp && (p.p - Vec3(0.6, 0.6, 0.6)).norm() < 1e-12;
+  CHECK(corner);
+  Measured r = cut_and_check("on-grid notch", in);
+  CHECK(r.min_sj >= 0.5);
+}
+
+TEST_CASE("degenerate: tool corner on a mesh edge, and on a mesh face") {
+  for (Vec3 lo : {Vec3(0.65, 0.6, 0.6), Vec3(0.65, 0.65, 0.6)}) {
+    CaseInput in = grid10_with_box(lo, Vec3(1.5, 1.5, 1.5));
+    HexCutterT<HexMesh, DefaultCutTraits> cutter;
+    const Nages& N = nages_of(in, cutter);
+    CHECK(N.count(NagesKind::gp) == 1);
+    CHECK(N.count(NagesKind::ip) == 6);
+    CHECK(N.count(NagesKind::ge) == 3);
+    CHECK(N.count(NagesKind::il) == 6);
+    CHECK(N.count(NagesKind::f) == 3);
+    Measured r = cut_and_check("corner on an edge/face", in);
+    CHECK(r.min_sj >= 0.3);
+  }
+}
+
+TEST_CASE("degenerate: a tool face coplanar with the mesh boundary is excluded from the NAGES") {
+  // a pocket whose top face lies in the mesh's top face z = 1
+  CaseInput in = grid10_with_box(Vec3(0.33, 0.27, 0.55), Vec3(0.71, 0.68, 1.0));
+  HexCutterT<HexMesh, DefaultCutTraits> cutter;
+  const Nages& N = nages_of(in, cutter);
+  CHECK(N.excluded_patches.size() == 1);
+  CHECK(N.count(NagesKind::f) == 5);  // four walls and the floor
+  CHECK(N.count(NagesKind::gp) == 4); // the floor corners
+  std::size_t top = 0;
+  for (auto& p : N.points) top += std::abs(p.p.z() - 1.0) < 1e-12;
+  CHECK(top == 4);                    // the mouth corners, on the top face
+  Measured r = cut_and_check("coplanar pocket", in);
+  CHECK(r.min_sj >= 0.3);
+}

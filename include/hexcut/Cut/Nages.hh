@@ -224,7 +224,9 @@ Nages compute_nages(const Mesh& _m, const BoundaryModelT<Mesh>& _bm, const ToolM
     if (!seg_used[s]) { junction[segs[s].a] = 0; trace_chain(segs[s].a, int(s)); }
 
   // ---- ge: tool feature curves clipped to the mesh ----
-  auto inside_mesh = [&](const Vec3& p) { return _mesh_kernel.side(p) <= 0; };
+  // strictly inside: a tool edge or corner lying on the mesh boundary is not new there (the
+  // intersection lines carry it), and counting it twice would match two paths to one line
+  auto inside_mesh = [&](const Vec3& p) { return _mesh_kernel.side(p) < 0; };
   for (std::size_t ci = 0; ci < _fg.curves.size(); ++ci) {
     const auto& fc = _fg.curves[ci];
     std::vector<Vec3> poly = fc.points;
@@ -267,8 +269,19 @@ Nages compute_nages(const Mesh& _m, const BoundaryModelT<Mesh>& _bm, const ToolM
         if (!whole_loop) {
           e.p0 = end_point(std::size_t(run_start));
           e.p1 = end_point(run_end);
-          if (e.p0 < 0) { NagesPoint np; np.p = run.front(); np.kind = NagesKind::gp; e.p0 = add_point(np); }
-          if (e.p1 < 0) { NagesPoint np; np.p = run.back(); np.kind = NagesKind::gp; e.p1 = add_point(np); }
+          // a tool corner: gp inside the mesh, ip when it lies on the mesh boundary
+          auto corner_point = [&](const Vec3& q) {
+            NagesPoint np;
+            np.p = q;
+            np.kind = _mesh_kernel.side(q) < 0 ? NagesKind::gp : NagesKind::ip;
+            if (np.kind == NagesKind::ip) {
+              auto c = _mesh_kernel.closest(q);
+              if (c.face >= 0) np.source = {MeshSource::Face, _bm.bfaces[_bm.surface_face_bface[c.face]].idx()};
+            }
+            return add_point(np);
+          };
+          if (e.p0 < 0) e.p0 = corner_point(run.front());
+          if (e.p1 < 0) e.p1 = corner_point(run.back());
         }
         N.edges.push_back(std::move(e));
         run.clear();
@@ -299,16 +312,22 @@ Nages compute_nages(const Mesh& _m, const BoundaryModelT<Mesh>& _bm, const ToolM
     if (e.kind == NagesKind::il && e.tool_patch >= 0) touched[e.tool_patch] = 1;
     for (int p : e.side_patches) if (p >= 0) touched[p] = 1;
   }
+  // a touched patch with no triangle strictly inside but some lying on the mesh boundary
+  // coincides with the boundary: it adds nothing new and is excluded
+  std::vector<unsigned char> on_bnd(_fg.n_patches, 0);
+  for (auto fh : _tool.faces()) {
+    int p = _fg.face_patch[fh.idx()];
+    if (on_bnd[p] || !patch_faces[p].empty()) continue;
+    Vec3 c(0, 0, 0);
+    for (auto v : _tool.fv_range(fh)) c += to_vec3(_tool.point(v)) / 3.0;
+    if (_mesh_kernel.side(c) == 0) on_bnd[p] = 1;
+  }
   for (int p = 0; p < _fg.n_patches; ++p) {
-    if (!touched[p] && patch_faces[p].empty()) continue;
-    // a patch whose inside part lies on the mesh boundary adds no new boundary
-    bool on_boundary = !patch_faces[p].empty();
-    for (int f : patch_faces[p]) {
-      Vec3 c(0, 0, 0);
-      for (auto v : _tool.fv_range(ToolMesh::FaceHandle(f))) c += to_vec3(_tool.point(v)) / 3.0;
-      if (_mesh_kernel.closest(c).sq_dist > 1e-12 * h * h) { on_boundary = false; break; }
+    if (patch_faces[p].empty()) {
+      // coarse tool triangles may have their centres outside although the patch reaches in
+      if (on_bnd[p]) N.excluded_patches.push_back(p);
+      if (on_bnd[p] || !touched[p]) continue;
     }
-    if (on_boundary) { N.excluded_patches.push_back(p); continue; }
     N.faces.push_back(NagesFace{p, patch_faces[p]});
   }
   // every edge as an interpolating B-spline
