@@ -1,6 +1,7 @@
 #pragma once
 /// \file CutReport.hh
 /// What a cut did, stage by stage: counts, times and quality, and its JSON form (--report).
+#include <hexcut/Core/Types.hh>
 #include <hexcut/Quality/QualityStats.hh>
 #include <cstdio>
 #include <string>
@@ -25,6 +26,7 @@ struct CutReport {
   QualityStats quality_in, quality;
   std::vector<double> worst_values;
   std::vector<int> worst_cells;
+  std::vector<Vec3> worst_centres;  ///< centroid of each worst hex
   std::vector<std::size_t> histogram;
   std::vector<StageReport> stages;
   double seconds_total = 0;
@@ -72,8 +74,12 @@ inline std::string to_json(const CutReport& _r) {
   s += "  \"sj_histogram\": {\"lo\": -1, \"hi\": 1, \"counts\": [";
   for (std::size_t i = 0; i < _r.histogram.size(); ++i) s += (i ? ", " : "") + std::to_string(_r.histogram[i]);
   s += "]},\n  \"worst_hexes\": [";
-  for (std::size_t i = 0; i < _r.worst_cells.size(); ++i)
-    s += std::string(i ? ", " : "") + "{\"id\": " + std::to_string(_r.worst_cells[i]) + ", \"sj\": " + jnum(_r.worst_values[i]) + "}";
+  for (std::size_t i = 0; i < _r.worst_cells.size(); ++i) {
+    s += std::string(i ? ", " : "") + "{\"id\": " + std::to_string(_r.worst_cells[i]) + ", \"sj\": " + jnum(_r.worst_values[i]);
+    if (i < _r.worst_centres.size())
+      s += ", \"at\": [" + jnum(_r.worst_centres[i].x()) + ", " + jnum(_r.worst_centres[i].y()) + ", " + jnum(_r.worst_centres[i].z()) + "]";
+    s += "}";
+  }
   s += "],\n  \"stages\": [\n";
   for (std::size_t i = 0; i < _r.stages.size(); ++i) {
     const auto& st = _r.stages[i];

@@ -140,7 +140,15 @@ const CutReport& HexCutterT<Mesh, Traits>::cut(Mesh& _m, const ToolMesh& _tool) 
     for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = int(i);
     std::size_t k = std::min<std::size_t>(5, idx.size());
     std::partial_sort(idx.begin(), idx.begin() + k, idx.end(), [&](int a, int b) { return vals[a] < vals[b]; });
-    for (std::size_t i = 0; i < k; ++i) { report_.worst_cells.push_back(idx[i]); report_.worst_values.push_back(vals[idx[i]]); }
+    std::vector<CellHandle> live;
+    for (CellHandle c : _m.cells()) live.push_back(c);
+    for (std::size_t i = 0; i < k; ++i) {
+      report_.worst_cells.push_back(idx[i]);
+      report_.worst_values.push_back(vals[idx[i]]);
+      Vec3 g(0, 0, 0);
+      for (auto& p : _m.cell_points(live[idx[i]])) g += p / 8.0;
+      report_.worst_centres.push_back(g);
+    }
     report_.seconds_total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_all).count();
     return std::cref(report_);
   };
