@@ -1,8 +1,8 @@
 #pragma once
 /// \file FaceMatching.hh
-/// Stage 2c: the quads of the cut surface Q get their tool patch by the paper's advancing front
-/// (score fe = |1 - 2 theta / pi| a^(-dis), a = Weights::a()) from the matched curves, bounded by
-/// them; their free nodes are projected onto it and then smoothed on it (Laplacian,
+/// Stage 2c: the quads of the cut surface Q, in regions bounded by the matched curves, get their
+/// tool patch by the paper's face score (fe = |1 - 2 theta / pi| a^(-dis), a = Weights::a()),
+/// summed over each region among the patches of its bounding curves; their free nodes are projected onto it and then smoothed on it (Laplacian,
 /// re-projected), as the paper does after its advancing front.
 ///
 /// FaceMatcher concept: `void match(const Mesh&, const CutSurface&, const Nages&, const Kernel&,
@@ -49,10 +49,8 @@ public:
       }
       ++nr;
     }
-    // The paper's advancing front: from the quads beside the matched curves, grow each curve's
-    // side patches over the uncut quad edges, always taking the candidate (quad, patch) with
-    // the largest fe = |1 - 2 theta / pi| * a^(-dis): theta the angle between the quad and the
-    // patch, dis the quad's distance to the patch in h. A quad keeps the first patch it gets.
+    // The paper's face score fe = |1 - 2 theta / pi| * a^(-dis): theta the angle between the
+    // quad and the patch, dis the quad's distance to the patch in h.
     std::vector<Vec3> qn(_Q.quads.size()), qc(_Q.quads.size());
     for (std::size_t q = 0; q < _Q.quads.size(); ++q) {
       const auto& v = _Q.quads[q];
@@ -67,43 +65,53 @@ public:
       double theta = std::acos(cos_t);
       return std::abs(1.0 - 2.0 * theta / M_PI) * (cos_t > 0 ? 1.0 : 0.0) * std::pow(w_.a(), -std::sqrt(c.sq_dist) / _h);
     };
-    struct Cand { double score; int quad, patch; bool operator<(const Cand& o) const { return score < o.score || (score == o.score && quad > o.quad); } };
-    std::priority_queue<Cand> front;
-    std::vector<int> qpatch(_Q.quads.size(), -1);
-    for (std::size_t ei = 0; ei < _N.edges.size(); ++ei) {
+    // Each region (quads between the matched curves) maps onto one tool face: among the patches
+    // of the curves bounding it, the one with the largest total score sum fe(q, p) * area(q).
+    // Deciding per region, not per quad, keeps a slightly tilted quad near a crease (a jittered
+    // input grid) from taking the neighbouring face and folding onto the edge.
+    std::vector<double> qarea(_Q.quads.size());
+    for (std::size_t q = 0; q < _Q.quads.size(); ++q) {
+      const auto& qv = _Q.quads[q];
+      qarea[q] = 0.5 * (_m.point(qv[2]) - _m.point(qv[0])).cross(_m.point(qv[3]) - _m.point(qv[1])).norm() + 1e-30;
+    }
+    std::vector<std::vector<int>> rcand(nr);
+    auto add_cand = [&](int r, int p) {
+      if (p >= 0 && std::find(rcand[r].begin(), rcand[r].end(), p) == rcand[r].end()) rcand[r].push_back(p);
+    };
+    for (std::size_t ei = 0; ei < _N.edges.size() && ei < _S.edge_nodes.size(); ++ei) {
       const auto& E = _N.edges[ei];
-      std::vector<int> patches;
-      if (E.kind == NagesKind::il && E.tool_patch >= 0) patches.push_back(E.tool_patch);
-      for (int t : E.side_patches) if (t >= 0) patches.push_back(t);
-      if (ei >= _S.edge_nodes.size()) continue;
       const auto& path = _S.edge_nodes[ei];
       for (std::size_t k = 1; k < path.size(); ++k)
         for (int e : _Q.node_edges[path[k - 1]]) {
           if (_Q.other(e, path[k - 1]) != path[k]) continue;
-          for (int q : _Q.edge_quads[e])
-            for (int t : patches) front.push({fe(q, t), q, t});
+          for (int q : _Q.edge_quads[e]) {
+            if (E.kind == NagesKind::il) add_cand(region[q], E.tool_patch);
+            for (int t : E.side_patches) add_cand(region[q], t);
+          }
         }
     }
-    while (!front.empty()) {
-      Cand c = front.top();
-      front.pop();
-      if (qpatch[c.quad] >= 0 || c.score < 0) continue;
-      qpatch[c.quad] = c.patch;
-      for (int e : _Q.quad_edges[c.quad]) {
-        if (cut[e]) continue;
-        for (int o : _Q.edge_quads[e]) if (qpatch[o] < 0) front.push({fe(o, c.patch), o, c.patch});
+    std::vector<int> qpatch(_Q.quads.size(), -1);
+    {
+      std::vector<std::vector<int>> rquads(nr);
+      for (std::size_t q = 0; q < _Q.quads.size(); ++q) rquads[region[q]].push_back(int(q));
+      for (int r = 0; r < nr; ++r) {
+        double best = 0;
+        int bp = -1;
+        for (int p : rcand[r]) {
+          double sc = 0;
+          for (int q : rquads[r]) sc += std::max(0.0, fe(q, p)) * qarea[q];
+          if (sc > best) { best = sc; bp = p; }
+        }
+        if (bp >= 0) for (int q : rquads[r]) qpatch[q] = bp;
       }
     }
-    // Quads no front reached (a region with no matched curve: a tool face wholly inside):
-    // each region takes the tool patch nearest to most of its area.
+    // Regions no matched curve bounds (a tool face wholly inside): the tool patch nearest to
+    // most of their area.
     std::vector<std::map<int, double>> votes(nr);
     for (std::size_t q = 0; q < _Q.quads.size(); ++q) {
       if (qpatch[q] >= 0) continue;
       auto cl = _K.closest(qc[q]);
-      int p = cl.face >= 0 ? _tool_face_patch[cl.face] : -1;
-      const auto& qv = _Q.quads[q];
-      double area = 0.5 * (_m.point(qv[2]) - _m.point(qv[0])).cross(_m.point(qv[3]) - _m.point(qv[1])).norm();
-      votes[region[q]][p] += area + 1e-30;
+      votes[region[q]][cl.face >= 0 ? _tool_face_patch[cl.face] : -1] += qarea[q];
     }
     std::vector<int> rpatch(nr, -1);
     for (int r = 0; r < nr; ++r) {
