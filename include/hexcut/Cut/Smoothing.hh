@@ -7,6 +7,7 @@
 /// mesh minimum never decreases and an inverted hex can only get better. First a smart
 /// Laplacian, then a pattern search that maximises the local minimum (untangling included).
 /// Nodes outside the active region are never written, so they keep their exact coordinates.
+#include <hexcut/Core/Parallel.hh>
 #include <hexcut/Cut/BoundaryModel.hh>
 #include <hexcut/Cut/Nages.hh>
 #include <hexcut/Quality/ScaledJacobian.hh>
@@ -19,6 +20,7 @@ struct SmoothingOptions {
   int max_sweeps = 40;
   double target_min = 0.6;   ///< pattern search runs on nodes whose local minimum is below this
   double max_seconds = 20.0;
+  double average_floor = 0.5; ///< hexes above max(this, the region's minimum) may trade minimum for average
 };
 
 struct SmoothingResult {
@@ -91,17 +93,39 @@ public:
       if (active_[v.idx()] && c_[v.idx()].kind != NodeConstraint::Fixed && !m_.vertex_cells(v).empty()) nodes.push_back(v.idx());
     R.n_active = nodes.size();
     R.min_before = global_min(nodes);
+    // Colour the nodes so that no two of one colour share a hex: a colour's nodes then move
+    // independently, in parallel, with the same result for any thread count (greedy colouring
+    // in index order, colours swept in order).
+    std::vector<int> colour(m_.n_vertices(), -1);
+    int n_colours = 0;
+    for (int v : nodes) {
+      std::vector<unsigned char> used(std::size_t(n_colours) + 1, 0);
+      for (CellHandle c : m_.vertex_cells(VertexHandle(v)))
+        for (VertexHandle u : m_.cell_vertices(c))
+          if (colour[u.idx()] >= 0) used[colour[u.idx()]] = 1;
+      int k = 0;
+      while (used[k]) ++k;
+      colour[v] = k;
+      n_colours = std::max(n_colours, k + 1);
+    }
+    std::vector<std::vector<int>> by_colour(n_colours);
+    for (int v : nodes) by_colour[colour[v]].push_back(v);
     // Only nodes next to a move of the previous sweep are visited again: the work shrinks to
     // the few places still improving.
     std::vector<unsigned char> dirty(m_.n_vertices(), 0), next(m_.n_vertices(), 0);
+    std::vector<std::size_t> moved(m_.n_vertices(), 0);
     for (int v : nodes) dirty[v] = 1;
     for (int sweep = 0; sweep < _o.max_sweeps; ++sweep) {
+      floor_ = std::max(_o.average_floor, global_min(nodes));
+      for (const auto& group : by_colour)
+        parallel_for(group.size(), [&](std::size_t i) {
+          int v = group[i];
+          moved[v] = dirty[v] ? relax(v, sweep, _o) : 0;
+        });
       std::size_t moves = 0;
       for (int v : nodes) {
-        if (!dirty[v]) continue;
-        std::size_t k = relax(v, sweep, _o);
-        if (k == 0) continue;
-        moves += k;
+        if (!moved[v]) continue;
+        moves += moved[v];
         next[v] = 1;
         for (EdgeHandle e : m_.vertex_edges(VertexHandle(v))) next[m_.edge_other(e, VertexHandle(v)).idx()] = 1;
       }
@@ -135,7 +159,10 @@ private:
     auto nw = local(vh);
     // better: a higher minimum, or the same minimum and a clearly higher sum (tiny gains on
     // the sum would keep every node creeping for all sweeps)
-    bool better = nw.first >= _cur.first - 1e-12 && (nw.first > _cur.first + 1e-6 || nw.second > _cur.second + 1e-3);
+    bool better = (nw.first >= _cur.first - 1e-12 && (nw.first > _cur.first + 1e-6 || nw.second > _cur.second + 1e-3)) ||
+                  // far above the worst hex of the region, trading a little local minimum for a
+                  // better average cannot lower the mesh minimum
+                  (nw.first >= floor_ && nw.second > _cur.second + 1e-3);
     if (better) { _cur = nw; c_[_v] = c; return true; }
     m_.set_point(vh, old);
     return false;
@@ -220,6 +247,7 @@ private:
     return moved;
   }
 
+  double floor_ = 1e300;  ///< local minimum above which moves may favour the average
   Mesh& m_;
   const BoundaryModelT<Mesh>& bm_;
   const Nages& N_;
