@@ -8,6 +8,8 @@
 #include <hexcut/Cut/Matching.hh>
 #include <hexcut/Quality/ScaledJacobian.hh>
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 
 namespace hexcut {
 
@@ -104,7 +106,14 @@ void match_points(Mesh& _m, const BoundaryModelT<Mesh>& _bm, const Nages& _N, co
     // paper's rule among near-equals: the best worst-adjacent quality after the move. Only as a
     // tie-break: here the matched node is pillowed (its twin moves, not it), so the quality of
     // moving the node itself says little, and trusting it more picks nodes off the corner.
-    for (auto& c : cands) c.cost = c.dist + 2.0 * h * (1.0 - alignment(c.node, p));
+    // A node behind one of the point's patches (on the tool side of its plane) is a step of
+    // the staircase, not its corner: it costs twice how far it is behind.
+    auto behind = [&](int n) {
+      double b = 0;
+      for (int t : point_patches[p]) b += std::max(0.0, -(_m.point(_Q.nodes[n]) - np.p).dot(_patch_normal(np.p, t)));
+      return b;
+    };
+    for (auto& c : cands) c.cost = c.dist + 2.0 * h * (1.0 - alignment(c.node, p)) + 2.0 * behind(c.node);
     std::sort(cands.begin(), cands.end(), [](const Cand& a, const Cand& b) { return a.cost < b.cost; });
     if (cands.size() > 4) cands.resize(4);
     for (auto& c : cands) c.worst = detail::worst_sj_if_moved(_m, _Q.nodes[c.node], np.p, _remove);
