@@ -21,6 +21,8 @@ struct CutSurface {
   std::vector<std::vector<int>> node_edges;        ///< per node, incident edge indices
   std::vector<std::vector<int>> edge_quads;        ///< per edge, incident quads
   std::vector<unsigned char> rim_node;             ///< per node: on the rim
+  std::vector<std::vector<int>> node_quads;        ///< per node, the quads around it
+  std::vector<Vec3> quad_normal;                   ///< unit normal of each quad (input positions)
   bool is_rim_edge(int _e) const { return edge_nq[_e] == 1; }
   int other(int _e, int _n) const { return edges[_e][0] == _n ? edges[_e][1] : edges[_e][0]; }
   bool empty() const { return quads.empty(); }
@@ -80,6 +82,13 @@ CutSurface build_cut_surface(const Mesh& _m, const BoundaryModelT<Mesh>& _bm, co
       Q.edge_quads[e].push_back(int(qi));
       Q.quad_edges[qi][i] = e;
     }
+  }
+  Q.node_quads.assign(Q.nodes.size(), {});
+  Q.quad_normal.resize(Q.quads.size());
+  for (std::size_t q = 0; q < Q.quads.size(); ++q) {
+    const auto& v = Q.quads[q];
+    for (auto n : v) Q.node_quads[Q.node_index[n.idx()]].push_back(int(q));
+    Q.quad_normal[q] = detail::quad_normal(_m.point(v[0]), _m.point(v[1]), _m.point(v[2]), _m.point(v[3]));
   }
   Q.rim_node.assign(Q.nodes.size(), 0);
   for (std::size_t e = 0; e < Q.edges.size(); ++e)

@@ -62,15 +62,7 @@ void match_edges(const Mesh& _m, const BoundaryModelT<Mesh>& _bm, const Nages& _
       _S.assigned[n] = 1;
     }
   };
-  std::vector<std::vector<int>> node_quads(_Q.nodes.size());
-  for (std::size_t q = 0; q < _Q.quads.size(); ++q)
-    for (auto v : _Q.quads[q]) node_quads[_Q.node_index[v.idx()]].push_back(int(q));
-  // quad normals, outward from the kept side (towards the tool)
-  std::vector<Vec3> qn(_Q.quads.size());
-  for (std::size_t q = 0; q < _Q.quads.size(); ++q) {
-    const auto& v = _Q.quads[q];
-    qn[q] = detail::quad_normal(_m.point(v[0]), _m.point(v[1]), _m.point(v[2]), _m.point(v[3]));
-  }
+  const auto& qn = _Q.quad_normal;  // outward from the kept side (towards the tool)
   // Crease cost for a ge: an edge whose two quads face the two side patches (n = -m) is free,
   // a flat edge costs twice its length. The cut surface lies up to one cell off the tool, so
   // nearness alone would as often pick a row beside the crease, and the strip between would
@@ -99,9 +91,9 @@ void match_edges(const Mesh& _m, const BoundaryModelT<Mesh>& _bm, const Nages& _
     r.to = to;
     r.h = _bm.h;
     // tool edges may not turn inside a quad; if that leaves no path, allow it
-    G.node_faces = _N.edges[ei].kind == NagesKind::ge ? node_quads : std::vector<std::vector<int>>();
+    G.node_faces = _N.edges[ei].kind == NagesKind::ge ? &_Q.node_quads : nullptr;
     auto path = _finder.find(G, r);
-    if (path.empty() && !G.node_faces.empty()) { G.node_faces.clear(); path = _finder.find(G, r); }
+    if (path.empty() && G.node_faces) { G.node_faces = nullptr; path = _finder.find(G, r); }
     return path;
   };
   // il first: they live on the rim and anchor the ge ends
@@ -144,7 +136,7 @@ void match_edges(const Mesh& _m, const BoundaryModelT<Mesh>& _bm, const Nages& _
               for (int t : E.side_patches) {
                 Vec3 m = _patch_normal(p, t);
                 double b = -1;
-                for (int q : node_quads[n]) b = std::max(b, -qn[q].dot(m));
+                for (int q : _Q.node_quads[n]) b = std::max(b, -qn[q].dot(m));
                 align += 0.5 * b;
               }
             }

@@ -51,10 +51,10 @@ public:
     }
     // The paper's face score fe = |1 - 2 theta / pi| * a^(-dis): theta the angle between the
     // quad and the patch, dis the quad's distance to the patch in h.
-    std::vector<Vec3> qn(_Q.quads.size()), qc(_Q.quads.size());
+    const auto& qn = _Q.quad_normal;
+    std::vector<Vec3> qc(_Q.quads.size());
     for (std::size_t q = 0; q < _Q.quads.size(); ++q) {
       const auto& v = _Q.quads[q];
-      qn[q] = detail::quad_normal(_m.point(v[0]), _m.point(v[1]), _m.point(v[2]), _m.point(v[3]));
       qc[q] = 0.25 * (_m.point(v[0]) + _m.point(v[1]) + _m.point(v[2]) + _m.point(v[3]));
     }
     auto fe = [&](int q, int patch) {

@@ -51,14 +51,6 @@ void match_points(Mesh& _m, const BoundaryModelT<Mesh>& _bm, const Nages& _N, co
       for (int t : {e.tool_patch, e.side_patches[0], e.side_patches[1]})
         if (t >= 0 && std::find(pp.begin(), pp.end(), t) == pp.end()) pp.push_back(t);
     }
-  std::vector<Vec3> qn(_Q.quads.size());
-  for (std::size_t q = 0; q < _Q.quads.size(); ++q) {
-    const auto& v = _Q.quads[q];
-    qn[q] = detail::quad_normal(_m.point(v[0]), _m.point(v[1]), _m.point(v[2]), _m.point(v[3]));
-  }
-  std::vector<std::vector<int>> node_quads(_Q.nodes.size());
-  for (std::size_t q = 0; q < _Q.quads.size(); ++q)
-    for (auto v : _Q.quads[q]) node_quads[_Q.node_index[v.idx()]].push_back(int(q));
   auto alignment = [&](int n, int p) {
     const auto& pp = point_patches[p];
     if (pp.empty()) return 1.0;
@@ -66,7 +58,7 @@ void match_points(Mesh& _m, const BoundaryModelT<Mesh>& _bm, const Nages& _N, co
     for (int t : pp) {
       Vec3 m = _patch_normal(_N.points[p].p, t);
       double best = -1;
-      for (int q : node_quads[n]) best = std::max(best, -qn[q].dot(m));
+      for (int q : _Q.node_quads[n]) best = std::max(best, -_Q.quad_normal[q].dot(m));
       sum += best;
     }
     return sum / double(pp.size());

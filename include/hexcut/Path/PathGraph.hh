@@ -18,17 +18,17 @@ struct PathGraph {
   std::vector<unsigned char> blocked;                 ///< per node: used by another curve
   std::vector<unsigned char> edge_allowed;            ///< per edge id
   std::vector<double> edge_extra;                     ///< per edge id: added cost (empty = none)
-  /// per node: the quads around it (empty = no faces known). When given, a path may not turn
+  /// per node: the quads around it (null = no faces known). When given, a path may not turn
   /// inside a quad (three consecutive path nodes on one quad): once on the curve, such a quad
   /// would have three nodes on a line.
-  std::vector<std::vector<int>> node_faces;
+  const std::vector<std::vector<int>>* node_faces = nullptr;
   bool usable(int _n) const { return !blocked[_n]; }
   double extra(int _e) const { return edge_extra.empty() ? 0.0 : edge_extra[_e]; }
   bool turns_in_face(int _a, int _b, int _c) const {
-    if (node_faces.empty() || _a < 0) return false;
-    for (int f : node_faces[_a])
-      if (std::find(node_faces[_b].begin(), node_faces[_b].end(), f) != node_faces[_b].end() &&
-          std::find(node_faces[_c].begin(), node_faces[_c].end(), f) != node_faces[_c].end())
+    if (!node_faces || _a < 0) return false;
+    const auto& nf = *node_faces;
+    for (int f : nf[_a])
+      if (std::find(nf[_b].begin(), nf[_b].end(), f) != nf[_b].end() && std::find(nf[_c].begin(), nf[_c].end(), f) != nf[_c].end())
         return true;
     return false;
   }
