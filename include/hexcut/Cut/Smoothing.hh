@@ -21,6 +21,8 @@ struct SmoothingOptions {
   double target_min = 0.6;   ///< pattern search runs on nodes whose local minimum is below this
   double max_seconds = 20.0;
   double average_floor = 0.5; ///< hexes above max(this, the region's minimum) may trade minimum for average
+  double min_gain = 1e-4;     ///< a sweep that lifts the region's minimum by less than this ...
+  double mean_gain = 2e-4;    ///< ... and its mean by less than this ends the smoothing
 };
 
 struct SmoothingResult {
@@ -115,8 +117,9 @@ public:
     std::vector<unsigned char> dirty(m_.n_vertices(), 0), next(m_.n_vertices(), 0);
     std::vector<std::size_t> moved(m_.n_vertices(), 0);
     for (int v : nodes) dirty[v] = 1;
+    RegionStats prev = region_stats(nodes);
     for (int sweep = 0; sweep < _o.max_sweeps; ++sweep) {
-      floor_ = std::max(_o.average_floor, global_min(nodes));
+      floor_ = std::max(_o.average_floor, prev.min);
       for (const auto& group : by_colour)
         parallel_for(group.size(), [&](std::size_t i) {
           int v = group[i];
@@ -134,6 +137,11 @@ public:
       R.sweeps = sweep + 1;
       R.moves += moves;
       if (moves == 0) break;
+      // converged: neither the worst hex nor the region's mean moved noticeably this sweep
+      const RegionStats now = region_stats(nodes);
+      const bool stalled = now.min < prev.min + _o.min_gain && now.mean < prev.mean + _o.mean_gain;
+      prev = now;
+      if (stalled) break;
       if (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > _o.max_seconds) break;
     }
     R.min_after = global_min(nodes);
@@ -142,6 +150,22 @@ public:
   }
 
 private:
+  struct RegionStats { double min = 1.0, mean = 1.0; };
+  /// Worst hex and mean over the node-hex incidences of the active nodes (a cheap proxy of the
+  /// region's mean quality, enough to see whether a sweep still pays).
+  RegionStats region_stats(const std::vector<int>& _nodes) const {
+    RegionStats r;
+    double sum = 0;
+    std::size_t n = 0;
+    for (int v : _nodes) {
+      auto l = local(VertexHandle(v));
+      r.min = std::min(r.min, l.first);
+      sum += l.second;
+      n += m_.vertex_cells(VertexHandle(v)).size();
+    }
+    if (n) r.mean = sum / double(n);
+    return r;
+  }
   double global_min(const std::vector<int>& _nodes) const {
     double mn = 1.0;
     for (int v : _nodes) mn = std::min(mn, local(VertexHandle(v)).first);
@@ -230,7 +254,7 @@ private:
     Vec3 x = m_.point(vh);
     if (try_move(_v, avg, cur)) ++moved;
     else if (try_move(_v, 0.5 * (x + avg), cur)) ++moved;
-    if (cur.first >= _o.target_min && _sweep > 0) return moved;
+    if (cur.first >= _o.target_min) return moved;
     for (int it = 0; it < 3; ++it)
       if (descend(_v, len, cur)) ++moved;
       else break;
