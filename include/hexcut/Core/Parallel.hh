@@ -3,6 +3,7 @@
 /// One parallel loop for hexcut's independent per-entity work (quality of every hex, depth of
 /// every node). Each index writes only its own result, so the outcome is the same for any
 /// thread count. oneTBB when built with HEXCUT_WITH_TBB, a plain loop otherwise.
+#include <algorithm>
 #include <cstddef>
 #ifdef HEXCUT_WITH_TBB
 #include <tbb/blocked_range.h>
@@ -20,6 +21,15 @@ void parallel_for(std::size_t _n, F&& _f) {
 #else
   for (std::size_t i = 0; i < _n; ++i) _f(i);
 #endif
+}
+
+/// The same over fixed blocks [b, e) of `_block` indices: for work where each index helps the
+/// next (a closest-point query started from the previous answer). The blocks do not depend on
+/// the thread count, so neither does the result.
+template <class F>
+void parallel_blocks(std::size_t _n, std::size_t _block, F&& _f) {
+  const std::size_t nb = (_n + _block - 1) / _block;
+  parallel_for(nb, [&](std::size_t b) { _f(b * _block, std::min(_n, (b + 1) * _block)); });
 }
 
 } // namespace hexcut

@@ -7,7 +7,9 @@
 /// removed after pillowing, by delete_marked_cells().
 #include <hexcut/Core/HexMeshT.hh>
 #include <hexcut/Core/Parallel.hh>
+#include <algorithm>
 #include <chrono>
+#include <type_traits>
 
 namespace hexcut {
 
@@ -66,27 +68,33 @@ int star_components(const Mesh& _m, VertexHandle _v, Pred _pred, std::vector<Cel
 /// of inner faces only, each with at most one edge on a smooth intersection line; a boundary
 /// face on the cut would have corner quads with two edges on the line, which flatten into
 /// degenerate hexes once those edges lie on the curve.
-template <class Mesh, class Depth>
-CellDeletionResult classify_cells(const Mesh& _m, Depth&& _depth_of, double _depth) {
+template <class Mesh>
+CellDeletionResult classify_cells(const Mesh& _m, const std::vector<double>& _node_depth, double _depth) {
   auto t0 = std::chrono::steady_clock::now();
   CellDeletionResult R;
   R.remove.assign(_m.n_cells_storage(), 0);
-  std::vector<unsigned char> deep(_m.n_vertices(), 0);
-  parallel_for(_m.n_vertices(), [&](std::size_t v) { deep[v] = _depth_of(_m.point(VertexHandle(int(v)))) > _depth; });
   for (CellHandle c : _m.cells()) {
     bool in = false;
-    for (VertexHandle v : _m.cell_vertices(c)) in = in || deep[v.idx()];
+    for (VertexHandle v : _m.cell_vertices(c)) in = in || _node_depth[v.idx()] > _depth;
     if (in) { R.remove[c.idx()] = 1; ++R.n_inside; }
   }
   // Repair: where kept cells around a node fall into several groups, or (inside the mesh) the
   // deleted ones do, restore the smallest deleted group. Restoring only ever adds cells, so
-  // this terminates.
+  // this terminates. Only nodes of deleted cells can need it, then only nodes of restored ones.
   auto kept = [&](CellHandle c) { return !R.remove[c.idx()]; };
   auto gone = [&](CellHandle c) { return R.remove[c.idx()] != 0; };
-  bool changed = true;
-  for (int pass = 0; changed && pass < 50; ++pass) {
-    changed = false;
-    for (VertexHandle v : _m.vertices()) {
+  std::vector<int> stamp(_m.n_vertices(), -1), work;
+  auto enqueue = [&](CellHandle c, int pass) {
+    for (VertexHandle v : _m.cell_vertices(c))
+      if (stamp[v.idx()] != pass) { stamp[v.idx()] = pass; work.push_back(v.idx()); }
+  };
+  for (CellHandle c : _m.cells()) if (R.remove[c.idx()]) enqueue(c, 0);
+  for (int pass = 0; !work.empty() && pass < 50; ++pass) {
+    std::vector<int> todo;
+    todo.swap(work);
+    std::sort(todo.begin(), todo.end());  // index order, as a full sweep would go
+    for (int vi : todo) {
+      VertexHandle v(vi);
       auto star = _m.vertex_cells(v);
       bool any_k = false, any_r = false;
       for (CellHandle c : star) (kept(c) ? any_k : any_r) = true;
@@ -96,16 +104,22 @@ CellDeletionResult classify_cells(const Mesh& _m, Depth&& _depth_of, double _dep
       int nr = detail::star_components(_m, v, gone, &small);
       if (nk > 1) {
         // several kept groups meet only at v: restore all deleted cells of the star
-        for (CellHandle c : star) if (gone(c)) { R.remove[c.idx()] = 0; ++R.n_restored; }
-        changed = true;
+        for (CellHandle c : star) if (gone(c)) { R.remove[c.idx()] = 0; ++R.n_restored; enqueue(c, pass + 1); }
       } else if (nr > 1 && !_m.is_boundary(v)) {
-        for (CellHandle c : small) { R.remove[c.idx()] = 0; ++R.n_restored; }
-        changed = true;
+        for (CellHandle c : small) { R.remove[c.idx()] = 0; ++R.n_restored; enqueue(c, pass + 1); }
       }
     }
   }
   R.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return R;
+}
+
+/// The same with `_depth_of(p)`, how far p lies inside the tool (<= 0 outside), per node.
+template <class Mesh, class Depth, class = std::enable_if_t<std::is_invocable_v<Depth, const Vec3&>>>
+CellDeletionResult classify_cells(const Mesh& _m, Depth&& _depth_of, double _depth) {
+  std::vector<double> d(_m.n_vertices());
+  parallel_for(_m.n_vertices(), [&](std::size_t v) { d[v] = _depth_of(_m.point(VertexHandle(int(v)))); });
+  return classify_cells(_m, d, _depth);
 }
 
 /// Deletes the marked cells and compacts the mesh; returns the old->new vertex map.

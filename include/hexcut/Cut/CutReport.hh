@@ -15,6 +15,8 @@ struct StageReport {
   std::vector<std::pair<std::string, double>> counts;
   bool has_quality = false;
   QualityStats quality;
+  std::string quality_of;     ///< which hexes `quality` covers (the stage's region, not the whole mesh)
+  double peak_rss_mb = 0;     ///< the process's peak resident memory at the end of the stage
 };
 
 struct CutReport {
@@ -85,7 +87,8 @@ inline std::string to_json(const CutReport& _r) {
     const auto& st = _r.stages[i];
     s += "    {\"name\": " + detail::jstr(st.name) + ", \"seconds\": " + jnum(st.seconds);
     for (auto& [k, v] : st.counts) s += ", " + detail::jstr(k) + ": " + jnum(v);
-    if (st.has_quality) s += ", \"sj\": " + to_json(st.quality);
+    if (st.has_quality) s += ", \"sj_of\": " + detail::jstr(st.quality_of) + ", \"sj\": " + to_json(st.quality);
+    if (st.peak_rss_mb > 0) s += ", \"peak_rss_mb\": " + jnum(st.peak_rss_mb);
     s += "}" + std::string(i + 1 < _r.stages.size() ? "," : "") + "\n";
   }
   s += "  ],\n  \"seconds_total\": " + jnum(_r.seconds_total) + "\n}\n";

@@ -129,11 +129,14 @@ public:
         if (npatch[n] < 0) npatch[n] = _S.quad_patch[q];
       }
     std::vector<int> free_nodes;
+    using Closest = typename Kernel::Closest;
+    std::vector<Closest> on_patch(_Q.nodes.size(), Closest{Vec3::Zero(), -1, 0.0});
     for (std::size_t n = 0; n < _Q.nodes.size(); ++n) {
       if (_S.constraint[n].kind != NodeConstraint::ToolPatch) continue;
       _S.constraint[n].id = npatch[n];
       if (npatch[n] < 0) continue;
-      _S.target[n] = _K.closest_on_patch(_m.point(_Q.nodes[n]), npatch[n]).point;
+      on_patch[n] = _K.closest_on_patch(_m.point(_Q.nodes[n]), npatch[n]);
+      _S.target[n] = on_patch[n].point;
       free_nodes.push_back(int(n));
     }
     for (int it = 0; it < smoothing_iterations; ++it) {
@@ -143,7 +146,9 @@ public:
         int k = 0;
         for (int e : _Q.node_edges[n]) { avg += _S.target[_Q.other(e, n)]; ++k; }
         if (k == 0) continue;
-        Vec3 p = _K.closest_on_patch(avg / double(k), npatch[n]).point;
+        // the node's last point on the patch bounds the search (it moves a little per sweep)
+        on_patch[n] = _K.closest_on_patch(avg / double(k), npatch[n], on_patch[n]);
+        const Vec3& p = on_patch[n].point;
         max_move = std::max(max_move, (p - _S.target[n]).norm());
         _S.target[n] = p;
       }

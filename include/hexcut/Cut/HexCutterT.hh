@@ -8,6 +8,7 @@
 /// \tparam Mesh   a HexMeshT
 /// \tparam Traits a policy bundle (see CutTraits.hh): Kernel<ToolMesh>, PathFinder<Weights>,
 ///                FaceMatcher<Weights>, Quality, Weights.
+#include <hexcut/Core/Memory.hh>
 #include <hexcut/Core/Parallel.hh>
 #include <hexcut/Cut/CellDeletion.hh>
 #include <hexcut/Cut/CutReport.hh>
@@ -68,11 +69,39 @@ private:
     if constexpr (std::is_void_v<decltype(_f(st))>) {
       _f(st);
       st.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      st.peak_rss_mb = double(peak_rss_bytes()) / 1e6;
     } else {
       auto r = _f(st);
       st.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      st.peak_rss_mb = double(peak_rss_bytes()) / 1e6;
       return r;
     }
+  }
+  /// Quality of some hexes, with an optional override of node positions (`_at(v, p)` may
+  /// replace p), in parallel.
+  template <class At>
+  static QualityStats cells_quality(const Mesh& _m, const std::vector<CellHandle>& _cells, At&& _at) {
+    std::vector<double> v(_cells.size());
+    parallel_for(_cells.size(), [&](std::size_t i) {
+      auto p = _m.cell_points(_cells[i]);
+      const auto& cv = _m.cell_vertices(_cells[i]);
+      for (int k = 0; k < 8; ++k) _at(cv[k], p[k]);
+      v[i] = Quality::evaluate(p);
+    });
+    return quality_stats_from_values(v);
+  }
+  static QualityStats cells_quality(const Mesh& _m, const std::vector<CellHandle>& _cells) {
+    return cells_quality(_m, _cells, [](VertexHandle, Vec3&) {});
+  }
+  /// The live hexes with a node among the flagged ones (the region a stage changed), each once.
+  static std::vector<CellHandle> cells_at(const Mesh& _m, const std::vector<unsigned char>& _flag) {
+    std::vector<unsigned char> seen(_m.n_cells_storage(), 0);
+    std::vector<CellHandle> out;
+    for (std::size_t v = 0; v < _flag.size() && v < _m.n_vertices(); ++v)
+      if (_flag[v])
+        for (CellHandle c : _m.vertex_cells(VertexHandle(int(v))))
+          if (!seen[c.idx()]) { seen[c.idx()] = 1; out.push_back(c); }
+    return out;
   }
   static QualityStats mesh_quality(const Mesh& _m, std::vector<double>* _values = nullptr) {
     std::vector<CellHandle> cells;
@@ -157,10 +186,19 @@ const CutReport& HexCutterT<Mesh, Traits>::cut(Mesh& _m, const ToolMesh& _tool) 
   // ---- stage 3 (decided first): which hexes lie inside the tool ----
   auto inside = [&](const Vec3& p) { return tk->inside(p); };
   CellDeletionResult del = timed("classify", [&](StageReport& st) {
-    auto depth = [&](const Vec3& p) {
-      if ((p.array() < tk->bbox_min().array()).any() || (p.array() > tk->bbox_max().array()).any()) return 0.0;
-      return tk->inside(p) ? std::sqrt(tk->closest(p).sq_dist) : 0.0;
-    };
+    // node depth inside the tool; blocks of consecutive nodes (usually neighbours) start each
+    // closest-point search from the previous answer
+    std::vector<double> depth(_m.n_vertices(), 0.0);
+    parallel_blocks(_m.n_vertices(), 256, [&](std::size_t b, std::size_t e) {
+      typename Kernel::Closest hint{Vec3::Zero(), -1, 0.0};
+      for (std::size_t v = b; v < e; ++v) {
+        const Vec3& p = _m.point(VertexHandle(int(v)));
+        if ((p.array() < tk->bbox_min().array()).any() || (p.array() > tk->bbox_max().array()).any()) continue;
+        if (!tk->inside(p)) continue;
+        hint = tk->closest(p, hint);
+        depth[v] = std::sqrt(hint.sq_dist);
+      }
+    });
     auto r = classify_cells(_m, depth, opt_.delete_depth * bm.h);
     st.counts = {{"inside", double(r.n_inside)}, {"restored", double(r.n_restored)}};
     return r;
@@ -218,10 +256,23 @@ const CutReport& HexCutterT<Mesh, Traits>::cut(Mesh& _m, const ToolMesh& _tool) 
     };
     fm.match(_m, Q, nages_, *tk, fg.face_patch, face_normal, bm.h, S);
     st.counts = {{"regions", double(S.regions)}, {"quads", double(Q.quads.size())}};
+    // what matching alone gives: the kept hexes at the cut with their cut nodes moved to the
+    // matched positions, as without pillowing
+    std::vector<unsigned char> at_cut(_m.n_vertices(), 0);
+    for (VertexHandle v : Q.nodes) at_cut[v.idx()] = 1;
+    std::vector<CellHandle> cells;
+    for (CellHandle c : cells_at(_m, at_cut)) if (!del.remove[c.idx()]) cells.push_back(c);
+    st.has_quality = true;
+    st.quality_of = "kept hexes at the cut, nodes at their matched positions, no pillow";
+    st.quality = cells_quality(_m, cells, [&](VertexHandle v, Vec3& p) {
+      const int n = Q.node_index[v.idx()];
+      if (n >= 0) p = S.target[n];
+    });
   });
 
   // ---- stage 4: pillow, then delete ----
   const std::size_t nv_in = _m.n_vertices();
+  const std::size_t nc_in = _m.n_cells_storage();
   PillowResult P = timed("pillow", [&](StageReport& st) {
     // the angle between the curves leaving a NAGES point, from their tangents at that end
     auto narrow = [&](int p) {
@@ -240,13 +291,28 @@ const CutReport& HexCutterT<Mesh, Traits>::cut(Mesh& _m, const ToolMesh& _tool) 
     // Locality: input nodes farther than active_distance x h from the tool never move.
     const double far2 = std::pow(opt_.active_distance * bm.h, 2);
     std::size_t frozen = 0;
+    std::vector<unsigned char> far(nv_in, 0);
+    parallel_blocks(nv_in, 256, [&](std::size_t b, std::size_t e) {
+      typename Kernel::Closest hint{Vec3::Zero(), -1, 0.0};
+      for (std::size_t v = b; v < e; ++v) {
+        if (!r.active[v]) continue;
+        hint = tk->closest(_m.point(VertexHandle(int(v))), hint);
+        far[v] = hint.sq_dist > far2;
+      }
+    });
     for (std::size_t v = 0; v < nv_in; ++v)
-      if (r.active[v] && tk->closest(_m.point(VertexHandle(int(v)))).sq_dist > far2) { r.active[v] = 0; ++frozen; }
+      if (far[v]) { r.active[v] = 0; ++frozen; }
     st.counts.emplace_back("frozen_far", double(frozen));
     st.counts.emplace_back("new_hexes", double(r.n_new_hexes));
     st.counts.emplace_back("new_nodes", double(r.n_new_nodes));
+    std::vector<CellHandle> added;
+    for (std::size_t c = nc_in; c < _m.n_cells_storage(); ++c) added.push_back(CellHandle(int(c)));
+    st.has_quality = !added.empty();
+    st.quality_of = "the new pillow hexes";
+    st.quality = cells_quality(_m, added);
     return r;
   });
+  std::vector<CellHandle> region;
   timed("delete", [&](StageReport& st) {
     auto vmap = delete_marked_cells(_m, del.remove);
     std::vector<NodeConstraint> c(_m.n_vertices());
@@ -256,8 +322,10 @@ const CutReport& HexCutterT<Mesh, Traits>::cut(Mesh& _m, const ToolMesh& _tool) 
     P.constraint.swap(c);
     P.active.swap(a);
     st.counts = {{"deleted", double(n_removed)}};
+    region = cells_at(_m, P.active);
     st.has_quality = true;
-    st.quality = mesh_quality(_m);
+    st.quality_of = "hexes of the changed region (a node that may move in smoothing)";
+    st.quality = cells_quality(_m, region);
   });
 
   // ---- stage 5: constrained smoothing of the changed region ----
@@ -267,7 +335,8 @@ const CutReport& HexCutterT<Mesh, Traits>::cut(Mesh& _m, const ToolMesh& _tool) 
     st.counts = {{"active_nodes", double(r.n_active)}, {"sweeps", double(r.sweeps)}, {"moves", double(r.moves)},
                  {"min_before", r.min_before}, {"min_after", r.min_after}};
     st.has_quality = true;
-    st.quality = mesh_quality(_m);
+    st.quality_of = "hexes of the changed region";
+    st.quality = cells_quality(_m, region);
   });
   return finish();
 }

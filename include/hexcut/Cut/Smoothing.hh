@@ -41,14 +41,22 @@ public:
 
   double near_boundary_tol = 0.08;  ///< how far (x h) a NearBoundary node may leave the boundary
 
-  /// Puts p on node v's entity (and updates the curve parameter hint in `_c`).
-  Vec3 project(int _v, const Vec3& _p, NodeConstraint& _c) const {
+  /// Puts p on node v's entity (and updates the curve parameter hint in `_c`). On a patch the
+  /// search starts from the node's current point (a few times cheaper than a cold query);
+  /// `*_face` gets the face of the answer, to be kept with the point if the move is accepted.
+  Vec3 project(int _v, const Vec3& _p, NodeConstraint& _c, int* _face = nullptr) const {
     const double win = 3.0 * bm_.h;
+    auto on_patch = [&](const auto& _k) {
+      typename std::decay_t<decltype(_k)>::Closest hint{m_.point(VertexHandle(_v)), hint_face_[_v], 0.0};
+      auto r = _k.closest_on_patch(_p, _c.id, hint);
+      if (_face) *_face = r.face;
+      return r.point;
+    };
     switch (_c.kind) {
       case NodeConstraint::Free: return _p;
       case NodeConstraint::Fixed: return m_.point(VertexHandle(_v));
-      case NodeConstraint::ToolPatch: return _c.id >= 0 ? tk_.closest_on_patch(_p, _c.id).point : tk_.closest(_p).point;
-      case NodeConstraint::MeshPatch: return bk_.closest_on_patch(_p, _c.id).point;
+      case NodeConstraint::ToolPatch: return _c.id >= 0 ? on_patch(tk_) : tk_.closest(_p).point;
+      case NodeConstraint::MeshPatch: return on_patch(bk_);
       case NodeConstraint::NearBoundary: {
         // within a tube around its sharp curve, so the faces on both sides stay near their patches
         const double tol = near_boundary_tol * bm_.h;
@@ -94,7 +102,15 @@ public:
     for (VertexHandle v : m_.vertices())
       if (active_[v.idx()] && c_[v.idx()].kind != NodeConstraint::Fixed && !m_.vertex_cells(v).empty()) nodes.push_back(v.idx());
     R.n_active = nodes.size();
-    R.min_before = global_min(nodes);
+    hint_face_.assign(m_.n_vertices(), -1);
+    // the hexes the active nodes touch, and a cache of their quality kept current on every
+    // accepted move, so the per-sweep statistics cost no quality evaluations
+    cell_q_.assign(m_.n_cells_storage(), 2.0);
+    region_.clear();
+    for (int v : nodes)
+      for (CellHandle c : m_.vertex_cells(VertexHandle(v)))
+        if (cell_q_[c.idx()] > 1.5) { cell_q_[c.idx()] = cell_quality(m_.cell_points(c)); region_.push_back(c); }
+    R.min_before = region_stats().min;
     // Colour the nodes so that no two of one colour share a hex: a colour's nodes then move
     // independently, in parallel, with the same result for any thread count (greedy colouring
     // in index order, colours swept in order).
@@ -117,7 +133,7 @@ public:
     std::vector<unsigned char> dirty(m_.n_vertices(), 0), next(m_.n_vertices(), 0);
     std::vector<std::size_t> moved(m_.n_vertices(), 0);
     for (int v : nodes) dirty[v] = 1;
-    RegionStats prev = region_stats(nodes);
+    RegionStats prev = region_stats();
     for (int sweep = 0; sweep < _o.max_sweeps; ++sweep) {
       floor_ = std::max(_o.average_floor, prev.min);
       for (const auto& group : by_colour)
@@ -138,44 +154,37 @@ public:
       R.moves += moves;
       if (moves == 0) break;
       // converged: neither the worst hex nor the region's mean moved noticeably this sweep
-      const RegionStats now = region_stats(nodes);
+      const RegionStats now = region_stats();
       const bool stalled = now.min < prev.min + _o.min_gain && now.mean < prev.mean + _o.mean_gain;
       prev = now;
       if (stalled) break;
       if (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > _o.max_seconds) break;
     }
-    R.min_after = global_min(nodes);
+    R.min_after = region_stats().min;
     R.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return R;
   }
 
 private:
   struct RegionStats { double min = 1.0, mean = 1.0; };
-  /// Worst hex and mean over the node-hex incidences of the active nodes (a cheap proxy of the
-  /// region's mean quality, enough to see whether a sweep still pays).
-  RegionStats region_stats(const std::vector<int>& _nodes) const {
+  /// Worst and mean quality of the hexes the active nodes touch (from the cache).
+  RegionStats region_stats() const {
     RegionStats r;
     double sum = 0;
-    std::size_t n = 0;
-    for (int v : _nodes) {
-      auto l = local(VertexHandle(v));
-      r.min = std::min(r.min, l.first);
-      sum += l.second;
-      n += m_.vertex_cells(VertexHandle(v)).size();
-    }
-    if (n) r.mean = sum / double(n);
+    for (CellHandle c : region_) { r.min = std::min(r.min, cell_q_[c.idx()]); sum += cell_q_[c.idx()]; }
+    if (!region_.empty()) r.mean = sum / double(region_.size());
     return r;
   }
-  double global_min(const std::vector<int>& _nodes) const {
-    double mn = 1.0;
-    for (int v : _nodes) mn = std::min(mn, local(VertexHandle(v)).first);
-    return mn;
+  /// Node v moved for good: refresh the cached quality of its hexes.
+  void accept(VertexHandle _v) {
+    for (CellHandle c : m_.vertex_cells(_v)) cell_q_[c.idx()] = cell_quality(m_.cell_points(c));
   }
   /// Tries a candidate position; keeps it if the local minimum does not drop and it improves.
   bool try_move(int _v, const Vec3& _raw, std::pair<double, double>& _cur) {
     VertexHandle vh(_v);
     NodeConstraint c = c_[_v];
-    Vec3 p = project(_v, _raw, c);
+    int face = -1;
+    Vec3 p = project(_v, _raw, c, &face);
     if (!p.allFinite()) return false;
     Vec3 old = m_.point(vh);
     if ((p - old).squaredNorm() < 1e-24 * bm_.h * bm_.h) return false;
@@ -187,7 +196,7 @@ private:
                   // far above the worst hex of the region, trading a little local minimum for a
                   // better average cannot lower the mesh minimum
                   (nw.first >= floor_ && nw.second > _cur.second + 1e-3);
-    if (better) { _cur = nw; c_[_v] = c; return true; }
+    if (better) { _cur = nw; c_[_v] = c; hint_face_[_v] = face; accept(vh); return true; }
     m_.set_point(vh, old);
     return false;
   }
@@ -225,11 +234,16 @@ private:
     const double e0 = energy(vh);
     for (double a : {0.3, 0.1, 0.03, 0.01}) {
       NodeConstraint c = c_[_v];
-      Vec3 p = project(_v, x - (a * _len / gn) * g, c);
+      int face = -1;
+      Vec3 p = project(_v, x - (a * _len / gn) * g, c, &face);
       if (!p.allFinite()) continue;
       m_.set_point(vh, p);
       auto nw = local(vh);
-      if (nw.first >= _cur.first - 1e-12 && energy(vh) < e0 - 1e-12) { _cur = nw; c_[_v] = c; return true; }
+      if (nw.first >= _cur.first - 1e-12 && energy(vh) < e0 - 1e-12) {
+        _cur = nw; c_[_v] = c; hint_face_[_v] = face;
+        accept(vh);
+        return true;
+      }
       m_.set_point(vh, x);
     }
     return false;
@@ -272,6 +286,9 @@ private:
   }
 
   double floor_ = 1e300;  ///< local minimum above which moves may favour the average
+  std::vector<int> hint_face_;  ///< per node: the face of its current point on its patch, or -1
+  std::vector<double> cell_q_;  ///< per cell: its current quality (region hexes only)
+  std::vector<CellHandle> region_;
   Mesh& m_;
   const BoundaryModelT<Mesh>& bm_;
   const Nages& N_;

@@ -75,6 +75,11 @@ public:
   int side(const Vec3& _p) const;
 
   Closest closest(const Vec3& _p) const;
+  /// The same, starting from a known surface point `_hint` (point and face, e.g. the previous
+  /// answer for a node that moved a little): the tree search is then bounded by the distance to
+  /// it, which makes repeated local queries (smoothing, projection sweeps) several times cheaper.
+  /// The answer is exact whatever the hint; a hint with face < 0 is ignored.
+  Closest closest(const Vec3& _p, const Closest& _hint) const;
 
   /// Face -> patch labelling (FeatureGraph::face_patch) for closest_on_patch(); one tree per
   /// patch is built on first use.
@@ -82,6 +87,8 @@ public:
   int n_patches() const { return int(patch_faces_.size()); }
   /// Closest point among the faces of one patch. Throws std::out_of_range for a bad patch id.
   Closest closest_on_patch(const Vec3& _p, int _patch) const;
+  /// The same with a hint on that patch (see closest(p, hint)).
+  Closest closest_on_patch(const Vec3& _p, int _patch, const Closest& _hint) const;
 
   /// Every point where the segment meets the surface, sorted by t; a point shared by several
   /// faces (crossing through an edge or vertex) is reported once. Touching points count. A
@@ -118,7 +125,8 @@ public:
   static Vec3 to_vec3(const Point_3& _p) { return Vec3(_p.x(), _p.y(), _p.z()); }
 
 private:
-  Closest closest_in(const Tree& _tree, const Vec3& _p) const;
+  Closest closest_in(const Tree& _tree, const Vec3& _p, const Closest* _hint = nullptr) const;
+  const Tree& patch_tree(int _patch) const;
 
   std::unique_ptr<ToolMeshT> mesh_;  // stable address: the primitives point into it
   std::unique_ptr<Tree> tree_;

@@ -68,9 +68,13 @@ int CgalKernelT<ToolMeshT>::side(const Vec3& _p) const {
 }
 
 template <class ToolMeshT>
-typename CgalKernelT<ToolMeshT>::Closest CgalKernelT<ToolMeshT>::closest_in(const Tree& _tree,
-                                                                            const Vec3& _p) const {
-  const auto r = _tree.closest_point_and_primitive(to_cgal(_p));
+typename CgalKernelT<ToolMeshT>::Closest CgalKernelT<ToolMeshT>::closest_in(const Tree& _tree, const Vec3& _p,
+                                                                            const Closest* _hint) const {
+  const auto r = _hint && _hint->face >= 0
+                     ? _tree.closest_point_and_primitive(
+                           to_cgal(_p), typename Tree::Point_and_primitive_id(
+                                            to_cgal(_hint->point), typename Primitive::Id(_hint->face)))
+                     : _tree.closest_point_and_primitive(to_cgal(_p));
   const Vec3 q = to_vec3(r.first);
   return Closest{q, int(r.second.idx()), (q - _p).squaredNorm()};
 }
@@ -78,6 +82,11 @@ typename CgalKernelT<ToolMeshT>::Closest CgalKernelT<ToolMeshT>::closest_in(cons
 template <class ToolMeshT>
 typename CgalKernelT<ToolMeshT>::Closest CgalKernelT<ToolMeshT>::closest(const Vec3& _p) const {
   return closest_in(*tree_, _p);
+}
+
+template <class ToolMeshT>
+typename CgalKernelT<ToolMeshT>::Closest CgalKernelT<ToolMeshT>::closest(const Vec3& _p, const Closest& _hint) const {
+  return closest_in(*tree_, _p, &_hint);
 }
 
 template <class ToolMeshT>
@@ -100,13 +109,7 @@ void CgalKernelT<ToolMeshT>::set_patches(const std::vector<int>& _face_patch, in
 }
 
 template <class ToolMeshT>
-typename CgalKernelT<ToolMeshT>::Closest CgalKernelT<ToolMeshT>::closest_on_patch(const Vec3& _p,
-                                                                                  int _patch) const {
-  if (_patch < 0 || _patch >= n_patches())
-    throw std::out_of_range("CgalKernelT::closest_on_patch: patch " + std::to_string(_patch) + " of " +
-                            std::to_string(n_patches()) + " (call set_patches first)");
-  if (patch_faces_[_patch].empty())
-    return Closest{_p, -1, std::numeric_limits<double>::infinity()};
+const typename CgalKernelT<ToolMeshT>::Tree& CgalKernelT<ToolMeshT>::patch_tree(int _patch) const {
   const Tree* t = patch_trees_[_patch].load(std::memory_order_acquire);
   if (!t) {
     std::lock_guard<std::mutex> lock(*patch_mutex_);
@@ -122,7 +125,29 @@ typename CgalKernelT<ToolMeshT>::Closest CgalKernelT<ToolMeshT>::closest_on_patc
       patch_trees_[_patch].store(t, std::memory_order_release);
     }
   }
-  return closest_in(*t, _p);
+  return *t;
+}
+
+template <class ToolMeshT>
+typename CgalKernelT<ToolMeshT>::Closest CgalKernelT<ToolMeshT>::closest_on_patch(const Vec3& _p,
+                                                                                  int _patch) const {
+  if (_patch < 0 || _patch >= n_patches())
+    throw std::out_of_range("CgalKernelT::closest_on_patch: patch " + std::to_string(_patch) + " of " +
+                            std::to_string(n_patches()) + " (call set_patches first)");
+  if (patch_faces_[_patch].empty())
+    return Closest{_p, -1, std::numeric_limits<double>::infinity()};
+  return closest_in(patch_tree(_patch), _p);
+}
+
+template <class ToolMeshT>
+typename CgalKernelT<ToolMeshT>::Closest CgalKernelT<ToolMeshT>::closest_on_patch(const Vec3& _p, int _patch,
+                                                                                  const Closest& _hint) const {
+  if (_patch < 0 || _patch >= n_patches())
+    throw std::out_of_range("CgalKernelT::closest_on_patch: patch " + std::to_string(_patch) + " of " +
+                            std::to_string(n_patches()) + " (call set_patches first)");
+  if (patch_faces_[_patch].empty())
+    return Closest{_p, -1, std::numeric_limits<double>::infinity()};
+  return closest_in(patch_tree(_patch), _p, &_hint);
 }
 
 template <class ToolMeshT>
