@@ -104,7 +104,7 @@ int main(int argc, char** argv) {
     hexcut::check_tool(tool, args.tool);
     if (auto bad = hexcut::CgalKernelT<hexcut::ToolMesh>::self_intersection(tool))
       throw hexcut::ToolError(args.tool + ": " + *bad);
-    hexcut::HexMesh mesh = hexcut::to_mesh(in);
+    hexcut::HexMesh mesh = hexcut::to_mesh(std::move(in));  // frees the file data before the topology build
 
     hexcut::CutOptions opt;
     opt.pillow = args.pillow;
@@ -119,8 +119,9 @@ int main(int argc, char** argv) {
     if (!args.output.empty()) {
       if (rep.unchanged) {
         if (!args.quiet) std::fprintf(stderr, "hexcut: notice: %s\n", rep.notice.c_str());
-        write_output(args, in);
+        write_output(args, hexcut::to_data(mesh));  // unchanged, but the reader's copy is gone
       } else {
+        mesh.release_topology();  // not needed to write; keeps the peak memory down
         write_output(args, hexcut::to_data(mesh));
       }
       wrote_output = true;

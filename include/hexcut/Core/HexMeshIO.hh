@@ -61,7 +61,9 @@ void export_arrays(const Mesh& _m, const PropertyContainer& _pc, std::size_t _n,
 template <class Traits>
 void to_mesh(const MeshData& _d, HexMeshT<Traits>& _m) {
   _m.clear();
-  _m.reserve(_d.points.size(), _d.hexes.size());
+  // 1/32 spare room: a cut's pillow layer (a few % of the cells) is then appended without the
+  // vectors reallocating, which would briefly hold them twice
+  _m.reserve(_d.points.size() + _d.points.size() / 32, _d.hexes.size() + _d.hexes.size() / 32);
   for (const auto& p : _d.points) _m.add_vertex(p);
   for (const auto& h : _d.hexes) {
     typename HexMeshT<Traits>::CellVertices cv;
@@ -80,12 +82,36 @@ Mesh to_mesh(const MeshData& _d) {
   return m;
 }
 
+/// The same, consuming the data: its arrays are freed before the topology is built, so the
+/// peak memory holds the file content and the topology never at once.
+template <class Mesh = HexMesh>
+Mesh to_mesh(MeshData&& _d) {
+  Mesh m;
+  {
+    MeshData d(std::move(_d));
+    m.clear();
+    m.reserve(d.points.size() + d.points.size() / 32, d.hexes.size() + d.hexes.size() / 32);  // as above
+    for (const auto& p : d.points) m.add_vertex(p);
+    for (const auto& h : d.hexes) {
+      typename Mesh::CellVertices cv;
+      for (int i = 0; i < 8; ++i) cv[i] = VertexHandle(h[i]);
+      m.add_cell(cv);
+    }
+    for (const auto& a : d.point_data) detail::import_array<Mesh, VertexTag>(m, a, d.points.size());
+    for (const auto& a : d.cell_data) detail::import_array<Mesh, CellTag>(m, a, d.hexes.size());
+  }
+  m.update_topology();
+  return m;
+}
+
 /// File content of the live cells (deleted cells skipped, all vertices kept).
 template <class Traits>
 MeshData to_data(const HexMeshT<Traits>& _m) {
   MeshData d;
   d.points.assign(_m.points().begin(), _m.points().end());
   std::vector<int> corder, vorder(_m.n_vertices());
+  d.hexes.reserve(_m.n_cells());
+  corder.reserve(_m.n_cells());
   for (CellHandle c : _m.cells()) {
     std::array<int, 8> h;
     for (int i = 0; i < 8; ++i) h[i] = _m.cell_vertices(c)[i].idx();

@@ -120,6 +120,9 @@ public:
   /// Removes deleted cells and the vertices no live cell uses, renumbers both (keeping their
   /// order and their properties), then rebuilds the topology. Returns the old->new vertex map.
   std::vector<int> garbage_collection();
+  /// Frees faces, edges and adjacency (e.g. before writing a big mesh out); topology is stale
+  /// until update_topology().
+  void release_topology();
 
   // --- counts and geometry ------------------------------------------------------------------
   std::size_t n_vertices() const { return points_.size(); }
@@ -148,7 +151,13 @@ public:
   // --- circulators --------------------------------------------------------------------------
   const CellVertices& cell_vertices(CellHandle _ch) const { return cells_[_ch.idx()]; }
   const std::array<FaceHandle, 6>& cell_faces(CellHandle _ch) const { need_topology(); return cell_faces_[_ch.idx()]; }
-  const std::array<EdgeHandle, 12>& cell_edges(CellHandle _ch) const { need_topology(); return cell_edges_[_ch.idx()]; }
+  /// The 12 edges of a cell in hex_edges() order (looked up, not stored: 48 bytes per hex saved).
+  std::array<EdgeHandle, 12> cell_edges(CellHandle _ch) const {
+    need_topology();
+    std::array<EdgeHandle, 12> r;
+    for (int l = 0; l < 12; ++l) r[l] = find_edge(cells_[_ch.idx()][hex_edges()[l][0]], cells_[_ch.idx()][hex_edges()[l][1]]);
+    return r;
+  }
   /// Face nodes, oriented outward from face_cells(f)[0] (so outward from the mesh on the boundary).
   const FaceVertices& face_vertices(FaceHandle _fh) const { need_topology(); return faces_[_fh.idx()]; }
   /// The one or two cells of a face; [1] is invalid on the boundary.
@@ -247,7 +256,6 @@ private:
   std::vector<std::array<CellHandle, 2>> face_cells_;
   std::vector<std::array<FaceHandle, 6>> cell_faces_;
   std::vector<std::array<VertexHandle, 2>> edges_;
-  std::vector<std::array<EdgeHandle, 12>> cell_edges_;
   std::vector<int> vc_off_, ve_off_, ef_off_;
   std::vector<CellHandle> vc_;
   std::vector<EdgeHandle> ve_;

@@ -4,6 +4,7 @@
 /// bucketing by their smallest vertex id (linear time, no hashing), so 1M hexes take seconds.
 #include <hexcut/Core/HexMeshT.hh>
 #include <algorithm>
+#include <cmath>
 #include <utility>
 
 namespace hexcut {
@@ -23,45 +24,47 @@ void HexMeshT<Traits>::update_topology() {
   constexpr auto LF = hex_faces();
   constexpr auto LE = hex_edges();
 
-  // ---- faces: bucket every local face by its smallest vertex, then match sorted keys ----
-  struct LocalFace { std::array<int, 3> rest; int cell; int local; };
-  std::vector<int> fb_off(nv + 1, 0);
-  for (int c = 0; c < nc; ++c) {
-    if (cell_deleted_[c]) continue;
-    for (auto& lf : LF) {
-      int m = cells_[c][lf[0]].idx();
-      for (int k = 1; k < 4; ++k) m = std::min(m, cells_[c][lf[k]].idx());
-      ++fb_off[m];
-    }
-  }
-  detail::csr_offsets(fb_off);
-  std::vector<LocalFace> fb(fb_off[nv]);
+  // Free the old derived arrays first, so the build never holds two copies.
+  release_topology();
+
+  // ---- vertex -> cells, first: faces and edges are then found from the vertex stars ----
+  vc_off_.assign(nv + 1, 0);
+  for (int c = 0; c < nc; ++c) if (!cell_deleted_[c]) for (auto v : cells_[c]) ++vc_off_[v.idx()];
+  detail::csr_offsets(vc_off_);
+  vc_.resize(vc_off_[nv]);
   {
-    std::vector<int> fill(fb_off.begin(), fb_off.end() - 1);
-    for (int c = 0; c < nc; ++c) {
-      if (cell_deleted_[c]) continue;
+    std::vector<int> fill(vc_off_.begin(), vc_off_.end() - 1);
+    for (int c = 0; c < nc; ++c) if (!cell_deleted_[c]) for (auto v : cells_[c]) vc_[fill[v.idx()]++] = CellHandle(c);
+  }
+
+  // ---- faces: each is found at its smallest vertex v, among the cells of v's star, and
+  // matched by its other three vertices (numbering: by v, then those three, then cell) ----
+  struct LocalFace { std::array<int, 3> rest; int cell; int local; };
+  std::vector<LocalFace> fb;
+  cell_faces_.assign(nc, {});
+  // a block of n^3 hexes has 3n^3 + 3n^2 faces: reserving that avoids regrowth for compact meshes
+  const double n13 = std::cbrt(double(nc));
+  const std::size_t nf_guess = std::size_t(3.0 * nc + 3.0 * n13 * n13) + 16;
+  faces_.reserve(nf_guess);
+  face_cells_.reserve(nf_guess);
+  for (int v = 0; v < nv; ++v) {
+    fb.clear();
+    for (int i = vc_off_[v]; i < vc_off_[v + 1]; ++i) {
+      const int c = vc_[i].idx();
       for (int l = 0; l < 6; ++l) {
         std::array<int, 4> k;
-        for (int i = 0; i < 4; ++i) k[i] = cells_[c][LF[l][i]].idx();
+        for (int j = 0; j < 4; ++j) k[j] = cells_[c][LF[l][j]].idx();
+        if (std::min(std::min(k[0], k[1]), std::min(k[2], k[3])) != v) continue;
         std::sort(k.begin(), k.end());
-        fb[fill[k[0]]++] = LocalFace{{k[1], k[2], k[3]}, c, l};
+        fb.push_back(LocalFace{{k[1], k[2], k[3]}, c, l});
       }
     }
-  }
-  faces_.clear();
-  face_cells_.clear();
-  cell_faces_.assign(nc, {});
-  boundary_faces_.clear();
-  faces_.reserve(std::size_t(nc) * 3 + 16);
-  face_cells_.reserve(std::size_t(nc) * 3 + 16);
-  for (int v = 0; v < nv; ++v) {
-    auto b = fb.begin() + fb_off[v], e = fb.begin() + fb_off[v + 1];
-    std::sort(b, e, [](const LocalFace& x, const LocalFace& y) {
+    std::sort(fb.begin(), fb.end(), [](const LocalFace& x, const LocalFace& y) {
       return x.rest != y.rest ? x.rest < y.rest : x.cell < y.cell;
     });
-    for (auto it = b; it != e;) {
+    for (auto it = fb.begin(); it != fb.end();) {
       auto jt = it + 1;
-      while (jt != e && jt->rest == it->rest) ++jt;
+      while (jt != fb.end() && jt->rest == it->rest) ++jt;
       // it..jt share a face: 1 = boundary, 2 = interior; more is a non-manifold input (kept as
       // separate faces so nothing is lost; readers reject such meshes before they get here).
       for (auto p = it; p != jt; p += 2) {
@@ -84,53 +87,35 @@ void HexMeshT<Traits>::update_topology() {
     }
   }
   std::vector<LocalFace>().swap(fb);
+  if (faces_.capacity() > faces_.size() + faces_.size() / 8) { faces_.shrink_to_fit(); face_cells_.shrink_to_fit(); }
 
-  // ---- edges: same bucketing by the smaller vertex ----
+  // ---- edges: the same at the smaller end vertex (numbering: by it, then the other end) ----
   struct LocalEdge { int other; int cell; int local; };
-  std::vector<int> eb_off(nv + 1, 0);
-  for (int c = 0; c < nc; ++c) {
-    if (cell_deleted_[c]) continue;
-    for (auto& le : LE) ++eb_off[std::min(cells_[c][le[0]].idx(), cells_[c][le[1]].idx())];
-  }
-  detail::csr_offsets(eb_off);
-  std::vector<LocalEdge> eb(eb_off[nv]);
-  {
-    std::vector<int> fill(eb_off.begin(), eb_off.end() - 1);
-    for (int c = 0; c < nc; ++c) {
-      if (cell_deleted_[c]) continue;
+  std::vector<LocalEdge> eb;
+  edges_.reserve(std::size_t(nv) * 3 + 16);
+  for (int v = 0; v < nv; ++v) {
+    eb.clear();
+    for (int i = vc_off_[v]; i < vc_off_[v + 1]; ++i) {
+      const int c = vc_[i].idx();
       for (int l = 0; l < 12; ++l) {
         int a = cells_[c][LE[l][0]].idx(), b = cells_[c][LE[l][1]].idx();
-        if (a > b) std::swap(a, b);
-        eb[fill[a]++] = LocalEdge{b, c, l};
+        if (std::min(a, b) != v) continue;
+        eb.push_back(LocalEdge{std::max(a, b), c, l});
       }
     }
-  }
-  edges_.clear();
-  cell_edges_.assign(nc, {});
-  for (int v = 0; v < nv; ++v) {
-    auto b = eb.begin() + eb_off[v], e = eb.begin() + eb_off[v + 1];
-    std::sort(b, e, [](const LocalEdge& x, const LocalEdge& y) { return x.other != y.other ? x.other < y.other : x.cell < y.cell; });
-    for (auto it = b; it != e;) {
-      EdgeHandle eh(int(edges_.size()));
+    std::sort(eb.begin(), eb.end(), [](const LocalEdge& x, const LocalEdge& y) { return x.other != y.other ? x.other < y.other : x.cell < y.cell; });
+    for (auto it = eb.begin(); it != eb.end();) {
       edges_.push_back({VertexHandle(v), VertexHandle(it->other)});
       auto jt = it;
-      while (jt != e && jt->other == it->other) { cell_edges_[jt->cell][jt->local] = eh; ++jt; }
+      while (jt != eb.end() && jt->other == it->other) ++jt;
       it = jt;
     }
   }
   std::vector<LocalEdge>().swap(eb);
+  if (edges_.capacity() > edges_.size() + edges_.size() / 8) edges_.shrink_to_fit();
   const int ne = int(edges_.size());
   const int nf = int(faces_.size());
 
-  // ---- vertex -> cells ----
-  vc_off_.assign(nv + 1, 0);
-  for (int c = 0; c < nc; ++c) if (!cell_deleted_[c]) for (auto v : cells_[c]) ++vc_off_[v.idx()];
-  detail::csr_offsets(vc_off_);
-  vc_.resize(vc_off_[nv]);
-  {
-    std::vector<int> fill(vc_off_.begin(), vc_off_.end() - 1);
-    for (int c = 0; c < nc; ++c) if (!cell_deleted_[c]) for (auto v : cells_[c]) vc_[fill[v.idx()]++] = CellHandle(c);
-  }
   // ---- vertex -> edges ----
   ve_off_.assign(nv + 1, 0);
   for (auto& e : edges_) { ++ve_off_[e[0].idx()]; ++ve_off_[e[1].idx()]; }
@@ -140,38 +125,25 @@ void HexMeshT<Traits>::update_topology() {
     std::vector<int> fill(ve_off_.begin(), ve_off_.end() - 1);
     for (int e = 0; e < ne; ++e) for (auto v : edges_[e]) ve_[fill[v.idx()]++] = EdgeHandle(e);
   }
-  // ---- edge -> faces: each unique face lists its four edges once (from its owner cell's
-  // local edges), so a counting pass builds the CSR without sorting ----
-  static const std::array<std::array<int, 4>, 6> face_local_edges = [LF, LE] {
-    std::array<std::array<int, 4>, 6> r{};
-    for (int f = 0; f < 6; ++f)
-      for (int i = 0; i < 4; ++i) {
-        int a = LF[f][i], b = LF[f][(i + 1) % 4];
-        for (int l = 0; l < 12; ++l)
-          if ((LE[l][0] == a && LE[l][1] == b) || (LE[l][0] == b && LE[l][1] == a)) r[f][i] = l;
-      }
-    return r;
-  }();
-  std::vector<std::pair<int, int>> face_owner(nf);  // (cell, local face) of each face's first cell
-  for (int c = 0; c < nc; ++c) {
-    if (cell_deleted_[c]) continue;
-    for (int l = 0; l < 6; ++l) {
-      int f = cell_faces_[c][l].idx();
-      if (face_cells_[f][0].idx() == c) face_owner[f] = {c, l};
-    }
-  }
+  // ---- edge -> faces: edges are numbered by (smaller end, other end), so a face side's edge
+  // is found among the few edges starting at its smaller end; a counting pass builds the CSR ----
+  std::vector<int> e_first(nv + 1, 0);
+  for (auto& e : edges_) ++e_first[e[0].idx()];
+  detail::csr_offsets(e_first);
+  auto edge_of = [&](int _a, int _b) {
+    if (_a > _b) std::swap(_a, _b);
+    for (int e = e_first[_a]; e < e_first[_a + 1]; ++e) if (edges_[e][1].idx() == _b) return e;
+    return -1;  // not reached: every face side is a cell edge
+  };
   ef_off_.assign(ne + 1, 0);
   for (int f = 0; f < nf; ++f)
-    for (int i = 0; i < 4; ++i) ++ef_off_[cell_edges_[face_owner[f].first][face_local_edges[face_owner[f].second][i]].idx()];
+    for (int i = 0; i < 4; ++i) ++ef_off_[edge_of(faces_[f][i].idx(), faces_[f][(i + 1) % 4].idx())];
   detail::csr_offsets(ef_off_);
   ef_.resize(std::size_t(ef_off_[ne]));
   {
     std::vector<int> fill(ef_off_.begin(), ef_off_.end() - 1);
     for (int f = 0; f < nf; ++f)
-      for (int i = 0; i < 4; ++i) {
-        int e = cell_edges_[face_owner[f].first][face_local_edges[face_owner[f].second][i]].idx();
-        ef_[fill[e]++] = FaceHandle(f);
-      }
+      for (int i = 0; i < 4; ++i) ef_[fill[edge_of(faces_[f][i].idx(), faces_[f][(i + 1) % 4].idx())]++] = FaceHandle(f);
   }
 
   // ---- boundary flags ----
@@ -188,6 +160,24 @@ void HexMeshT<Traits>::update_topology() {
 }
 
 template <class Traits>
+void HexMeshT<Traits>::release_topology() {
+  topology_valid_ = false;
+  std::vector<FaceVertices>().swap(faces_);
+  std::vector<std::array<CellHandle, 2>>().swap(face_cells_);
+  std::vector<std::array<FaceHandle, 6>>().swap(cell_faces_);
+  std::vector<std::array<VertexHandle, 2>>().swap(edges_);
+  std::vector<int>().swap(vc_off_);
+  std::vector<int>().swap(ve_off_);
+  std::vector<int>().swap(ef_off_);
+  std::vector<CellHandle>().swap(vc_);
+  std::vector<EdgeHandle>().swap(ve_);
+  std::vector<FaceHandle>().swap(ef_);
+  std::vector<FaceHandle>().swap(boundary_faces_);
+  std::vector<unsigned char>().swap(edge_boundary_);
+  std::vector<unsigned char>().swap(vertex_boundary_);
+}
+
+template <class Traits>
 std::vector<int> HexMeshT<Traits>::garbage_collection() {
   const int nv = int(points_.size());
   const int nc = int(cells_.size());
@@ -196,13 +186,15 @@ std::vector<int> HexMeshT<Traits>::garbage_collection() {
   for (int c = 0; c < nc; ++c) if (!cell_deleted_[c]) { cmap[c] = ncn++; for (auto v : cells_[c]) vmap[v.idx()] = 0; }
   int nvn = 0;
   for (int v = 0; v < nv; ++v) if (vmap[v] == 0) vmap[v] = nvn++;
-  std::vector<Point> np(nvn);
-  for (int v = 0; v < nv; ++v) if (vmap[v] >= 0) np[vmap[v]] = points_[v];
-  points_.swap(np);
-  std::vector<CellVertices> ncells(ncn);
+  release_topology();
+  // compact in place: new indices never exceed old ones
+  for (int v = 0; v < nv; ++v) if (vmap[v] >= 0) points_[vmap[v]] = points_[v];
+  points_.resize(nvn);
+  points_.shrink_to_fit();
   for (int c = 0; c < nc; ++c)
-    if (cmap[c] >= 0) for (int i = 0; i < 8; ++i) ncells[cmap[c]][i] = VertexHandle(vmap[cells_[c][i].idx()]);
-  cells_.swap(ncells);
+    if (cmap[c] >= 0) for (int i = 0; i < 8; ++i) cells_[cmap[c]][i] = VertexHandle(vmap[cells_[c][i].idx()]);
+  cells_.resize(ncn);
+  cells_.shrink_to_fit();
   cell_deleted_.assign(ncn, 0);
   n_deleted_cells_ = 0;
   vprops_.compact(vmap, nvn);

@@ -86,6 +86,8 @@ PillowResult pillow(Mesh& _m, const BoundaryModelT<Mesh>& _bm, const BKernel& _b
     R.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return R;
   }
+  // exact room for the layer: a vector growing by doubling would hold 3x the cells for a moment
+  _m.reserve(_m.n_vertices() + _Q.nodes.size(), _m.n_cells_storage() + _Q.quads.size());
   std::vector<VertexHandle> twin(_Q.nodes.size());
   for (std::size_t n = 0; n < _Q.nodes.size(); ++n) {
     twin[n] = _m.add_vertex(_S.target[n]);
