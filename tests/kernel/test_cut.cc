@@ -108,6 +108,11 @@ Measured cut_and_check(const std::string& _name, const CaseInput& _in, typename 
   CHECK(rep.quality.inverted == 0);
   CHECK(q.min == rep.quality.min);
   CHECK(q.max <= 1.0 + 1e-12);  // no degenerate (zero-length edge) hex: those read +1e30
+  // valid inside too, not only at the nine points: every hex of the changed region proven
+  CHECK(rep.validity.checked > 0);
+  CHECK(rep.validity.twisted == 0);
+  CHECK(rep.validity.undecided == 0);
+  CHECK(rep.validity.min_sampled > 0);
 
   // every output boundary node is on the input boundary or on the tool
   BoundaryModelT<HexMesh> bm_in = build_boundary_model(input);

@@ -30,6 +30,12 @@ struct CutReport {
   std::vector<int> worst_cells;
   std::vector<Vec3> worst_centres;  ///< centroid of each worst hex
   std::vector<std::size_t> histogram;
+  /// det J > 0 everywhere inside each hex of the changed region (Validity.hh), not only at the
+  /// scaled Jacobian's nine points: twisted = proven to fold somewhere.
+  struct Validity {
+    std::size_t checked = 0, twisted = 0, undecided = 0;
+    double min_sampled = 1.0;  ///< least det J / (|x_u||x_v||x_w|) over the 27+ sampled points
+  } validity;
   std::vector<StageReport> stages;
   double seconds_total = 0;
 
@@ -73,6 +79,9 @@ inline std::string to_json(const CutReport& _r) {
        ", \"f\": " + std::to_string(_r.nages_f) + "},\n";
   s += "  \"sj_in\": " + to_json(_r.quality_in) + ",\n";
   s += "  \"sj\": " + to_json(_r.quality) + ",\n";
+  s += "  \"validity\": {\"checked\": " + std::to_string(_r.validity.checked) + ", \"twisted\": " +
+       std::to_string(_r.validity.twisted) + ", \"undecided\": " + std::to_string(_r.validity.undecided) +
+       ", \"min_sampled_sj\": " + jnum(_r.validity.min_sampled) + "},\n";
   s += "  \"sj_histogram\": {\"lo\": -1, \"hi\": 1, \"counts\": [";
   for (std::size_t i = 0; i < _r.histogram.size(); ++i) s += (i ? ", " : "") + std::to_string(_r.histogram[i]);
   s += "]},\n  \"worst_hexes\": [";

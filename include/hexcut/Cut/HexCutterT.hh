@@ -20,6 +20,7 @@
 #include <hexcut/Cut/Pillowing.hh>
 #include <hexcut/Cut/PointMatching.hh>
 #include <hexcut/Cut/Smoothing.hh>
+#include <hexcut/Quality/Validity.hh>
 #include <cstdlib>
 #include <functional>
 #include <memory>
@@ -159,7 +160,20 @@ const CutReport& HexCutterT<Mesh, Traits>::cut(Mesh& _m, const ToolMesh& _tool) 
     for (const auto& e : nages_.edges) dev = std::max(dev, e.spline_deviation);
     st.counts.emplace_back("spline_max_deviation_h", bm.h > 0 ? dev / bm.h : 0.0);
   });
+  std::vector<CellHandle> region;  // the hexes of the changed region, once known
   auto finish = [&] {
+    // validity inside the hexes, beyond the nine points of the scaled Jacobian: the changed
+    // region only (every other hex is the input's own)
+    {
+      std::vector<HexValidity> hv(region.size());
+      parallel_for(region.size(), [&](std::size_t i) { hv[i] = hex_validity(_m.cell_points(region[i])); });
+      report_.validity.checked = region.size();
+      for (const auto& v : hv) {
+        report_.validity.twisted += !v.valid;
+        report_.validity.undecided += v.undecided;
+        report_.validity.min_sampled = std::min(report_.validity.min_sampled, v.min_sampled);
+      }
+    }
     report_.n_hex_out = _m.n_cells();
     report_.n_nodes_out = _m.n_vertices();
     std::vector<double> vals;
@@ -312,7 +326,6 @@ const CutReport& HexCutterT<Mesh, Traits>::cut(Mesh& _m, const ToolMesh& _tool) 
     st.quality = cells_quality(_m, added);
     return r;
   });
-  std::vector<CellHandle> region;
   timed("delete", [&](StageReport& st) {
     auto vmap = delete_marked_cells(_m, del.remove);
     std::vector<NodeConstraint> c(_m.n_vertices());
