@@ -13,6 +13,8 @@ target_compile_definitions(hexcut_core_tests PRIVATE
   HEXCUT_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 doctest_discover_tests(hexcut_core_tests)
 
+# (hexcut::cgal links hexcut::hexcut, which brings TBB::tbb and HEXCUT_WITH_TBB when oneTBB is on:
+# kernel/test_determinism.cc then cuts under 1, 2 and 4 threads, else once, serially.)
 add_executable(hexcut_kernel_tests main.cc ${HEXCUT_KERNEL_TESTS})
 target_link_libraries(hexcut_kernel_tests PRIVATE hexcut::cgal doctest::doctest)
 target_compile_definitions(hexcut_kernel_tests PRIVATE

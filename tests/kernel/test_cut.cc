@@ -72,7 +72,8 @@ struct Measured {
 
 /// Cuts and checks everything the brief asks of an output. Returns the figures.
 template <class Traits = DefaultCutTraits>
-Measured cut_and_check(const std::string& _name, const CaseInput& _in, typename Traits::Weights _w = {}) {
+Measured cut_and_check(const std::string& _name, const CaseInput& _in, typename Traits::Weights _w = {},
+                        CutOptions _o = {}) {
   INFO("case " << _name);
   HexMesh m = to_mesh(_in.grid);
   const HexMesh input = to_mesh(_in.grid);  // (HexMeshT is not copyable)
@@ -82,7 +83,7 @@ Measured cut_and_check(const std::string& _name, const CaseInput& _in, typename 
   REQUIRE(!CgalKernel::self_intersection(tool));
   CgalKernel tk(tool);
 
-  HexCutterT<HexMesh, Traits> cutter(_w);
+  HexCutterT<HexMesh, Traits> cutter(_w, _o);
   const CutReport& rep = cutter.cut(m, tool);
   REQUIRE(!rep.unchanged);
   const double h = rep.h;
@@ -183,12 +184,22 @@ Measured cut_and_check(const std::string& _name, const CaseInput& _in, typename 
 
 // Measured on this code (Release, x86-64, commit 6e2fbf7); the quality floor is the measured
 // min - 0.02:
-//   notch   1728 -> 1678 hexes, SJ min 0.57735 avg 0.99430 (125 deleted, 75 pillowed)
+//   notch   1728 -> 1603 hexes, SJ min 0.78734 avg 0.99811 (125 deleted; not pillowed: matching
+//           alone leaves the kept hexes above CutOptions::pillow_skip_min)
+//           1728 -> 1678 with PillowMode::Always, SJ min 0.57735 avg 0.99430 (75 pillowed)
 //   hole    1536 -> 1356 hexes, SJ min 0.66567 avg 0.97282 (0.70357 / 0.97330 at e73af0b)
 //   pocket  1536 -> 1486 hexes, SJ min 0.60367 avg 0.93595
 //   chamfer  768 ->  768 hexes, SJ min 0.70554 avg 0.97128 (72 deleted, 72 pillowed)
 TEST_CASE("cut: corner notch") {
   auto r = cut_and_check("notch", notch_case());
+  CHECK(r.n_hex == 1603);
+  CHECK(r.min_sj >= 0.7873 - 0.02);
+}
+
+TEST_CASE("cut: corner notch, pillowed on request") {
+  CutOptions o;
+  o.pillow = PillowMode::Always;
+  auto r = cut_and_check("notch/always", notch_case(), {}, o);
   CHECK(r.n_hex == 1678);
   CHECK(r.min_sj >= 0.5773 - 0.02);
 }
@@ -251,14 +262,14 @@ static_assert(HexCutterT<HexMesh, Heavy>::Weights::lambda() == 5.0 && HexCutterT
 
 TEST_CASE("cut: policies: a Dijkstra path finder cuts the notch") {
   auto r = cut_and_check<PlainDijkstra>("notch/PlainDijkstra", notch_case());
-  CHECK(r.n_hex == 1678);
-  CHECK(r.min_sj >= 0.5773 - 0.02);
+  CHECK(r.n_hex == 1603);
+  CHECK(r.min_sj >= 0.7873 - 0.02);
 }
 
 TEST_CASE("cut: policies: weights lambda 5, a 2 cut the notch") {
   auto r = cut_and_check<Heavy>("notch/Heavy", notch_case());
-  CHECK(r.n_hex == 1678);
-  CHECK(r.min_sj >= 0.5773 - 0.02);
+  CHECK(r.n_hex == 1603);
+  CHECK(r.min_sj >= 0.7873 - 0.02);
 }
 
 TEST_CASE("cut: policies: run-time weights equal to the defaults give the default cut") {

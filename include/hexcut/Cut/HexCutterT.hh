@@ -31,6 +31,9 @@ namespace hexcut {
 struct CutOptions {
   double feature_angle_deg = 30.0;  ///< dihedral angle above which an edge is sharp (tool and mesh)
   PillowMode pillow = PillowMode::Auto;
+  /// Auto: no pillow layer when matching alone leaves every kept hex at the cut at least this
+  /// good (and none inverted); the layer's own hexes would only lower the minimum there.
+  double pillow_skip_min = 0.5;
   int smoothing_rings = 3;          ///< nodes within this many edges of the cut may move
   double delete_depth = 0.05;       ///< a hex goes when a node is deeper than this (x h) in the tool
   double active_distance = 2.5;     ///< input nodes farther than this (x h) from the tool keep their coordinates
@@ -262,6 +265,7 @@ const CutReport& HexCutterT<Mesh, Traits>::cut(Mesh& _m, const ToolMesh& _tool) 
       std::fprintf(stderr, "\n");
     }
   }
+  QualityStats matched;
   timed("match_faces", [&](StageReport& st) {
     FaceMatcher fm(weights_);
     auto face_normal = [&](int f) {
@@ -282,6 +286,7 @@ const CutReport& HexCutterT<Mesh, Traits>::cut(Mesh& _m, const ToolMesh& _tool) 
       const int n = Q.node_index[v.idx()];
       if (n >= 0) p = S.target[n];
     });
+    matched = st.quality;
   });
 
   // ---- stage 4: pillow, then delete ----
@@ -301,7 +306,14 @@ const CutReport& HexCutterT<Mesh, Traits>::cut(Mesh& _m, const ToolMesh& _tool) 
           if (dirs[i].dot(dirs[j]) > std::cos(40.0 * M_PI / 180.0)) return true;
       return false;
     };
-    auto r = pillow(_m, bm, *bk, Q, S, del.remove, opt_.pillow, opt_.smoothing_rings, narrow);
+    // Auto: pillow where matching alone is not good enough (measured on the public cases:
+    // block_corner 0.677 min without the layer, 0.576 with it; the curved cuts invert without)
+    PillowMode mode = opt_.pillow;
+    if (mode == PillowMode::Auto)
+      mode = matched.count > 0 && matched.inverted == 0 && matched.min >= opt_.pillow_skip_min ? PillowMode::Never
+                                                                                                : PillowMode::Always;
+    st.counts.emplace_back("pillowed", mode == PillowMode::Always ? 1.0 : 0.0);
+    auto r = pillow(_m, bm, *bk, Q, S, del.remove, mode, opt_.smoothing_rings, narrow);
     // Locality: input nodes farther than active_distance x h from the tool never move.
     const double far2 = std::pow(opt_.active_distance * bm.h, 2);
     std::size_t frozen = 0;
