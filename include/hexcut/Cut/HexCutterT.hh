@@ -34,7 +34,7 @@ struct CutOptions {
   /// Auto: no pillow layer when matching alone leaves every kept hex at the cut at least this
   /// good (and none inverted); the layer's own hexes would only lower the minimum there.
   double pillow_skip_min = 0.5;
-  int smoothing_rings = 3;          ///< nodes within this many edges of the cut may move
+  int smoothing_rings = 4;          ///< nodes within this many edges of the cut may move
   double delete_depth = 0.05;       ///< a hex goes when a node is deeper than this (x h) in the tool
   double active_distance = 2.5;     ///< input nodes farther than this (x h) from the tool keep their coordinates
   SmoothingOptions smoothing;
