@@ -8,6 +8,7 @@
 #include <hexcut/IO/WriteVTK.hh>
 #include <hexcut/hexcut.hh>
 #include <cmath>
+#include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -99,12 +100,24 @@ int main(int argc, char** argv) {
   Args args = parse(argc, argv);
   bool wrote_output = false, wrote_nages = false;
   try {
+    // wall time of each step around the cut, for the report
+    std::vector<std::pair<std::string, double>> io;
+    auto t = std::chrono::steady_clock::now();
+    auto lap = [&](const char* _name) {
+      auto now = std::chrono::steady_clock::now();
+      io.emplace_back(_name, std::chrono::duration<double>(now - t).count());
+      t = now;
+    };
     hexcut::MeshData in = hexcut::read_mesh(args.input);
+    lap("read_mesh");
     hexcut::ToolMesh tool = hexcut::read_tool(args.tool);
+    lap("read_tool");
     hexcut::check_tool(tool, args.tool);
     if (auto bad = hexcut::CgalKernelT<hexcut::ToolMesh>::self_intersection(tool))
       throw hexcut::ToolError(args.tool + ": " + *bad);
+    lap("check_tool");
     hexcut::HexMesh mesh = hexcut::to_mesh(std::move(in));  // frees the file data before the topology build
+    lap("topology");
 
     hexcut::CutOptions opt;
     opt.pillow = args.pillow;
@@ -114,6 +127,7 @@ int main(int argc, char** argv) {
       opt.on_stage = [](const std::string& s) { std::fprintf(stderr, "hexcut: %s...\n", s.c_str()); };
     hexcut::HexCutterT<hexcut::HexMesh, CliTraits> cutter(hexcut::RuntimeWeights{args.lambda, args.a}, opt);
     const hexcut::CutReport& rep = cutter.cut(mesh, tool);
+    lap("cut");
 
     if (!args.nages.empty()) { hexcut::write_nages_vtk(args.nages, cutter.nages(), tool); wrote_nages = true; }
     if (!args.output.empty()) {
@@ -126,7 +140,12 @@ int main(int argc, char** argv) {
       }
       wrote_output = true;
     }
-    if (!args.report.empty()) write_text(args.report, hexcut::to_json(rep));
+    lap("write");
+    if (!args.report.empty()) {
+      hexcut::CutReport with_io = rep;
+      with_io.io_seconds = io;
+      write_text(args.report, hexcut::to_json(with_io));
+    }
     if (!args.quiet && !args.output.empty() && !rep.unchanged)
       std::printf("hexcut: %zu -> %zu hexes, scaled Jacobian min %.3f avg %.3f, %zu inverted, %.2f s\n", rep.n_hex_in,
                   rep.n_hex_out, rep.quality.min, rep.quality.avg, rep.quality.inverted, rep.seconds_total);

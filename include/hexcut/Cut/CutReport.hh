@@ -38,6 +38,8 @@ struct CutReport {
   } validity;
   std::vector<StageReport> stages;
   double seconds_total = 0;
+  /// Filled by programs around the cut (the CLI: reading, checks, topology, writing), if any.
+  std::vector<std::pair<std::string, double>> io_seconds;
 
   StageReport& stage(const std::string& _name) {
     for (auto& s : stages) if (s.name == _name) return s;
@@ -100,7 +102,14 @@ inline std::string to_json(const CutReport& _r) {
     if (st.peak_rss_mb > 0) s += ", \"peak_rss_mb\": " + jnum(st.peak_rss_mb);
     s += "}" + std::string(i + 1 < _r.stages.size() ? "," : "") + "\n";
   }
-  s += "  ],\n  \"seconds_total\": " + jnum(_r.seconds_total) + "\n}\n";
+  s += "  ],\n";
+  if (!_r.io_seconds.empty()) {
+    s += "  \"io_seconds\": {";
+    for (std::size_t i = 0; i < _r.io_seconds.size(); ++i)
+      s += (i ? ", " : "") + detail::jstr(_r.io_seconds[i].first) + ": " + jnum(_r.io_seconds[i].second);
+    s += "},\n";
+  }
+  s += "  \"seconds_total\": " + jnum(_r.seconds_total) + "\n}\n";
   return s;
 }
 
