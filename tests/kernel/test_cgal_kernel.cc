@@ -6,6 +6,7 @@
 #include <hexcut/Tool/FeatureGraph.hh>
 #include <hexcut/Tool/ReadTool.hh>
 #include <hexcut/Tool/ToolCheck.hh>
+#include <hexcut/Tool/ToolGenerators.hh>
 
 #include "../tool_fixtures.hh"
 
@@ -14,6 +15,7 @@
 #include <cstdio>
 #include <cmath>
 #include <dirent.h>
+#include <random>
 #include <sstream>
 #include <string>
 
@@ -128,6 +130,30 @@ TEST_CASE("cgal kernel: closest_on_patch") {
     for (int pch = 0; pch < 6; ++pch) CHECK(k.closest_on_patch(Vec3(0.5, 0.5, 0.5), pch).sq_dist == doctest::Approx(0.25));
   CHECK_THROWS_AS(k.closest_on_patch(p, 6), std::out_of_range);
   CHECK_THROWS_AS(k.set_patches(std::vector<int>(3, 0), 1), std::invalid_argument);
+}
+
+TEST_CASE("cgal kernel: a hint never changes the answer (random points, fixed seed)") {
+  ToolMesh m = make_cylinder_tool(0.5, 0.5, 0.3, 0.0, 1.0, 48);
+  CgalKernel k(m);
+  FeatureGraph g = build_feature_graph(m);
+  k.set_patches(g.face_patch, g.n_patches);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> U(-0.5, 1.5);
+  auto prev = k.closest(Vec3(0.5, 0.5, 0.5));
+  int n = 0;
+  for (int i = 0; i < 500; ++i) {
+    const Vec3 p(U(rng), U(rng), U(rng));
+    const auto cold = k.closest(p);
+    const auto warm = k.closest(p, prev);  // hint: the previous, unrelated answer
+    CHECK(warm.sq_dist == doctest::Approx(cold.sq_dist).epsilon(1e-12));
+    CHECK((warm.point - cold.point).norm() < 1e-9);
+    const int patch = g.face_patch[cold.face];
+    const auto on = k.closest_on_patch(p, patch, cold);  // hint: the exact answer itself
+    CHECK(on.sq_dist == doctest::Approx(cold.sq_dist).epsilon(1e-12));
+    prev = cold;
+    ++n;
+  }
+  CHECK(n == 500);
 }
 
 TEST_CASE("cgal kernel: segment hits on the cube") {

@@ -131,12 +131,7 @@ const typename CgalKernelT<ToolMeshT>::Tree& CgalKernelT<ToolMeshT>::patch_tree(
 template <class ToolMeshT>
 typename CgalKernelT<ToolMeshT>::Closest CgalKernelT<ToolMeshT>::closest_on_patch(const Vec3& _p,
                                                                                   int _patch) const {
-  if (_patch < 0 || _patch >= n_patches())
-    throw std::out_of_range("CgalKernelT::closest_on_patch: patch " + std::to_string(_patch) + " of " +
-                            std::to_string(n_patches()) + " (call set_patches first)");
-  if (patch_faces_[_patch].empty())
-    return Closest{_p, -1, std::numeric_limits<double>::infinity()};
-  return closest_in(patch_tree(_patch), _p);
+  return closest_on_patch(_p, _patch, Closest{_p, -1, 0.0});  // face -1: no hint
 }
 
 template <class ToolMeshT>
