@@ -23,6 +23,7 @@
 #include <hexcut/Quality/Validity.hh>
 #include <cstdlib>
 #include <functional>
+#include <limits>
 #include <memory>
 
 namespace hexcut {
@@ -203,17 +204,23 @@ const CutReport& HexCutterT<Mesh, Traits>::cut(Mesh& _m, const ToolMesh& _tool) 
   // ---- stage 3 (decided first): which hexes lie inside the tool ----
   auto inside = [&](const Vec3& p) { return tk->inside(p); };
   CellDeletionResult del = timed("classify", [&](StageReport& st) {
-    // node depth inside the tool; blocks of consecutive nodes (usually neighbours) start each
-    // closest-point search from the previous answer
+    // Node depth inside the tool (0, or infinite when deeper than the deletion depth), in
+    // blocks of consecutive nodes (usually neighbours). Inside or not: the previous node's
+    // answer holds when the segment between them meets no tool face (an exact test, and far
+    // cheaper than a ray to infinity); any contact falls back to the exact inside test.
     std::vector<double> depth(_m.n_vertices(), 0.0);
     parallel_blocks(_m.n_vertices(), 256, [&](std::size_t b, std::size_t e) {
-      typename Kernel::Closest hint{Vec3::Zero(), -1, 0.0};
+      const Vec3* prev = nullptr;
+      bool prev_in = false;
       for (std::size_t v = b; v < e; ++v) {
         const Vec3& p = _m.point(VertexHandle(int(v)));
-        if ((p.array() < tk->bbox_min().array()).any() || (p.array() > tk->bbox_max().array()).any()) continue;
-        if (!tk->inside(p)) continue;
-        hint = tk->closest(p, hint);
-        depth[v] = std::sqrt(hint.sq_dist);
+        bool in = false;
+        if (!((p.array() < tk->bbox_min().array()).any() || (p.array() > tk->bbox_max().array()).any()))
+          in = prev && !tk->do_intersect_segment(*prev, p) ? prev_in : tk->inside(p);
+        prev = &p;
+        prev_in = in;
+        // only "deeper than the deletion depth" matters: a ball test, not a distance
+        if (in) depth[v] = tk->within(p, opt_.delete_depth * bm.h) ? 0.0 : std::numeric_limits<double>::infinity();
       }
     });
     auto r = classify_cells(_m, depth, opt_.delete_depth * bm.h);

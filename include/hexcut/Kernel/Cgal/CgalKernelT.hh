@@ -33,6 +33,7 @@ public:
   using K = CGAL::Exact_predicates_inexact_constructions_kernel;
   using Point_3 = K::Point_3;
   using Segment_3 = K::Segment_3;
+  using Sphere_3 = K::Sphere_3;
   using Triangle_3 = K::Triangle_3;
   // CacheDatum: the triangle is stored in the primitive, queries skip the OpenMesh point map.
   using Primitive = CGAL::AABB_face_graph_triangle_primitive<ToolMeshT, CGAL::Default, CGAL::Tag_true,
@@ -96,6 +97,9 @@ public:
   /// A degenerate segment (a == b) gives no hits.
   std::vector<SegmentHit> segment_hits(const Vec3& _a, const Vec3& _b) const;
   bool do_intersect_segment(const Vec3& _a, const Vec3& _b) const;
+  /// Is some point of the surface within distance `_r` of p (the closed ball)? Exact, and cheap
+  /// where closest() is slow: a point deep inside a sphere is nearly equidistant from every face.
+  bool within(const Vec3& _p, double _r) const { return tree_->do_intersect(Sphere_3(to_cgal(_p), _r * _r)); }
 
   /// The segments where the query triangle cuts the tool faces, one per tool face. Rule for the
   /// special cases: a tool face met in a single point gives nothing; a tool face coplanar with
