@@ -90,8 +90,7 @@ void HexMeshT<Traits>::update_topology() {
   if (faces_.capacity() > faces_.size() + faces_.size() / 8) { faces_.shrink_to_fit(); face_cells_.shrink_to_fit(); }
 
   // ---- edges: the same at the smaller end vertex (numbering: by it, then the other end) ----
-  struct LocalEdge { int other; int cell; int local; };
-  std::vector<LocalEdge> eb;
+  std::vector<int> eb;  // far ends of the edges leaving v towards larger vertices
   edges_.reserve(std::size_t(nv) * 3 + 16);
   for (int v = 0; v < nv; ++v) {
     eb.clear();
@@ -99,19 +98,14 @@ void HexMeshT<Traits>::update_topology() {
       const int c = vc_[i].idx();
       for (int l = 0; l < 12; ++l) {
         int a = cells_[c][LE[l][0]].idx(), b = cells_[c][LE[l][1]].idx();
-        if (std::min(a, b) != v) continue;
-        eb.push_back(LocalEdge{std::max(a, b), c, l});
+        if (std::min(a, b) == v) eb.push_back(std::max(a, b));
       }
     }
-    std::sort(eb.begin(), eb.end(), [](const LocalEdge& x, const LocalEdge& y) { return x.other != y.other ? x.other < y.other : x.cell < y.cell; });
-    for (auto it = eb.begin(); it != eb.end();) {
-      edges_.push_back({VertexHandle(v), VertexHandle(it->other)});
-      auto jt = it;
-      while (jt != eb.end() && jt->other == it->other) ++jt;
-      it = jt;
-    }
+    std::sort(eb.begin(), eb.end());
+    eb.erase(std::unique(eb.begin(), eb.end()), eb.end());
+    for (int o : eb) edges_.push_back({VertexHandle(v), VertexHandle(o)});
   }
-  std::vector<LocalEdge>().swap(eb);
+  std::vector<int>().swap(eb);
   if (edges_.capacity() > edges_.size() + edges_.size() / 8) edges_.shrink_to_fit();
   const int ne = int(edges_.size());
   const int nf = int(faces_.size());
