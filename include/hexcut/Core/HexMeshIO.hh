@@ -58,8 +58,10 @@ void export_arrays(const Mesh& _m, const PropertyContainer& _pc, std::size_t _n,
 } // namespace detail
 
 /// Builds the mesh (and its topology) from file content.
+namespace detail {
+/// Vertices, cells and data arrays of `_d` into `_m` (topology not built yet).
 template <class Traits>
-void to_mesh(const MeshData& _d, HexMeshT<Traits>& _m) {
+void fill_mesh(const MeshData& _d, HexMeshT<Traits>& _m) {
   _m.clear();
   // 1/32 spare room: a cut's pillow layer (a few % of the cells) is then appended without the
   // vectors reallocating, which would briefly hold them twice
@@ -70,8 +72,14 @@ void to_mesh(const MeshData& _d, HexMeshT<Traits>& _m) {
     for (int i = 0; i < 8; ++i) cv[i] = VertexHandle(h[i]);
     _m.add_cell(cv);
   }
-  for (const auto& a : _d.point_data) detail::import_array<HexMeshT<Traits>, VertexTag>(_m, a, _d.points.size());
-  for (const auto& a : _d.cell_data) detail::import_array<HexMeshT<Traits>, CellTag>(_m, a, _d.hexes.size());
+  for (const auto& a : _d.point_data) import_array<HexMeshT<Traits>, VertexTag>(_m, a, _d.points.size());
+  for (const auto& a : _d.cell_data) import_array<HexMeshT<Traits>, CellTag>(_m, a, _d.hexes.size());
+}
+}  // namespace detail
+
+template <class Traits>
+void to_mesh(const MeshData& _d, HexMeshT<Traits>& _m) {
+  detail::fill_mesh(_d, _m);
   _m.update_topology();
 }
 
@@ -89,16 +97,7 @@ Mesh to_mesh(MeshData&& _d) {
   Mesh m;
   {
     MeshData d(std::move(_d));
-    m.clear();
-    m.reserve(d.points.size() + d.points.size() / 32, d.hexes.size() + d.hexes.size() / 32);  // as above
-    for (const auto& p : d.points) m.add_vertex(p);
-    for (const auto& h : d.hexes) {
-      typename Mesh::CellVertices cv;
-      for (int i = 0; i < 8; ++i) cv[i] = VertexHandle(h[i]);
-      m.add_cell(cv);
-    }
-    for (const auto& a : d.point_data) detail::import_array<Mesh, VertexTag>(m, a, d.points.size());
-    for (const auto& a : d.cell_data) detail::import_array<Mesh, CellTag>(m, a, d.hexes.size());
+    detail::fill_mesh(d, m);
   }
   m.update_topology();
   return m;

@@ -85,7 +85,8 @@ private:
   /// Quality of some hexes, with an optional override of node positions (`_at(v, p)` may
   /// replace p), in parallel.
   template <class At>
-  static QualityStats cells_quality(const Mesh& _m, const std::vector<CellHandle>& _cells, At&& _at) {
+  static QualityStats cells_quality(const Mesh& _m, const std::vector<CellHandle>& _cells, At&& _at,
+                                    std::vector<double>* _values = nullptr) {
     std::vector<double> v(_cells.size());
     parallel_for(_cells.size(), [&](std::size_t i) {
       auto p = _m.cell_points(_cells[i]);
@@ -93,7 +94,9 @@ private:
       for (int k = 0; k < 8; ++k) _at(cv[k], p[k]);
       v[i] = Quality::evaluate(p);
     });
-    return quality_stats_from_values(v);
+    auto s = quality_stats_from_values(v);
+    if (_values) _values->swap(v);
+    return s;
   }
   static QualityStats cells_quality(const Mesh& _m, const std::vector<CellHandle>& _cells) {
     return cells_quality(_m, _cells, [](VertexHandle, Vec3&) {});
@@ -112,12 +115,9 @@ private:
     std::vector<CellHandle> cells;
     cells.reserve(_m.n_cells());
     for (CellHandle c : _m.cells()) cells.push_back(c);
-    std::vector<double> v(cells.size());
-    parallel_for(cells.size(), [&](std::size_t i) { v[i] = Quality::evaluate(_m.cell_points(cells[i])); });
-    auto s = quality_stats_from_values(v);
-    if (_values) _values->swap(v);
-    return s;
+    return cells_quality(_m, cells, [](VertexHandle, Vec3&) {}, _values);
   }
+
 
   Weights weights_;
   CutOptions opt_;
