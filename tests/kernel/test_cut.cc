@@ -327,17 +327,21 @@ const Nages& nages_of(const CaseInput& in, HexCutterT<HexMesh, DefaultCutTraits>
   cutter.cut(m, tool);
   return cutter.nages();
 }
+/// A box over one corner of the block: 1 gp, 6 ip, 3 ge, 6 il, 3 f.
+void check_box_corner_nages(const Nages& N) {
+  CHECK(N.count(NagesKind::gp) == 1);
+  CHECK(N.count(NagesKind::ip) == 6);
+  CHECK(N.count(NagesKind::ge) == 3);
+  CHECK(N.count(NagesKind::il) == 6);
+  CHECK(N.count(NagesKind::f) == 3);
+}
 }  // namespace
 
 TEST_CASE("degenerate: tool corner on a mesh node, tool faces on grid planes, tool edges along mesh edges") {
   CaseInput in = grid10_with_box(Vec3(0.6, 0.6, 0.6), Vec3(1.5, 1.5, 1.5));
   HexCutterT<HexMesh, DefaultCutTraits> cutter;
   const Nages& N = nages_of(in, cutter);
-  CHECK(N.count(NagesKind::gp) == 1);
-  CHECK(N.count(NagesKind::ip) == 6);
-  CHECK(N.count(NagesKind::ge) == 3);
-  CHECK(N.count(NagesKind::il) == 6);
-  CHECK(N.count(NagesKind::f) == 3);
+  check_box_corner_nages(N);
   bool corner = false;
   for (auto& p : N.points) corner |= p.kind == NagesKind::gp && (p.p - Vec3(0.6, 0.6, 0.6)).norm() < 1e-12;
   CHECK(corner);
@@ -350,11 +354,7 @@ TEST_CASE("degenerate: tool corner on a mesh edge, and on a mesh face") {
     CaseInput in = grid10_with_box(lo, Vec3(1.5, 1.5, 1.5));
     HexCutterT<HexMesh, DefaultCutTraits> cutter;
     const Nages& N = nages_of(in, cutter);
-    CHECK(N.count(NagesKind::gp) == 1);
-    CHECK(N.count(NagesKind::ip) == 6);
-    CHECK(N.count(NagesKind::ge) == 3);
-    CHECK(N.count(NagesKind::il) == 6);
-    CHECK(N.count(NagesKind::f) == 3);
+    check_box_corner_nages(N);
     Measured r = cut_and_check("corner on an edge/face", in);
     CHECK(r.min_sj >= 0.3);
   }

@@ -151,6 +151,15 @@ std::string stage_text(const StageReport& _s) {
   return o.str();
 }
 
+/// Bitwise equal statistics (quality_in was compared on min and avg only before; all fields now).
+void check_same_stats(const QualityStats& _a, const QualityStats& _b) {
+  CHECK(_a.min == _b.min);
+  CHECK(_a.avg == _b.avg);
+  CHECK(_a.std == _b.std);
+  CHECK(_a.max == _b.max);
+  CHECK(_a.inverted == _b.inverted);
+}
+
 /// CHECKs that `_b` (run with `_k` threads) equals `_a` (one thread) bit for bit.
 void compare(const std::string& _case, const Run& _a, const Run& _b, int _k) {
   INFO(_case << ": 1 thread vs " << _k << " threads");
@@ -214,13 +223,8 @@ void compare(const std::string& _case, const Run& _a, const Run& _b, int _k) {
   CHECK(ra.nages_ge == rb.nages_ge);
   CHECK(ra.nages_il == rb.nages_il);
   CHECK(ra.nages_f == rb.nages_f);
-  CHECK(ra.quality.min == rb.quality.min);
-  CHECK(ra.quality.avg == rb.quality.avg);
-  CHECK(ra.quality.std == rb.quality.std);
-  CHECK(ra.quality.max == rb.quality.max);
-  CHECK(ra.quality.inverted == rb.quality.inverted);
-  CHECK(ra.quality_in.min == rb.quality_in.min);
-  CHECK(ra.quality_in.avg == rb.quality_in.avg);
+  check_same_stats(ra.quality, rb.quality);
+  check_same_stats(ra.quality_in, rb.quality_in);
   CHECK(ra.histogram == rb.histogram);
   CHECK(ra.worst_cells == rb.worst_cells);
   CHECK(ra.worst_values == rb.worst_values);
