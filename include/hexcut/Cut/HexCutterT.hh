@@ -111,11 +111,11 @@ private:
           if (!seen[c.idx()]) { seen[c.idx()] = 1; out.push_back(c); }
     return out;
   }
-  static QualityStats mesh_quality(const Mesh& _m, std::vector<double>* _values = nullptr) {
+  static QualityStats mesh_quality(const Mesh& _m) {
     std::vector<CellHandle> cells;
     cells.reserve(_m.n_cells());
     for (CellHandle c : _m.cells()) cells.push_back(c);
-    return cells_quality(_m, cells, [](VertexHandle, Vec3&) {}, _values);
+    return cells_quality(_m, cells);
   }
 
 
@@ -181,14 +181,15 @@ const CutReport& HexCutterT<Mesh, Traits>::cut(Mesh& _m, const ToolMesh& _tool) 
     report_.n_hex_out = _m.n_cells();
     report_.n_nodes_out = _m.n_vertices();
     std::vector<double> vals;
-    report_.quality = mesh_quality(_m, &vals);
+    std::vector<CellHandle> live;
+    live.reserve(_m.n_cells());
+    for (CellHandle c : _m.cells()) live.push_back(c);
+    report_.quality = cells_quality(_m, live, [](VertexHandle, Vec3&) {}, &vals);
     report_.histogram = histogram(vals, 10, -1.0, 1.0);
     std::vector<int> idx(vals.size());
     for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = int(i);
     std::size_t k = std::min<std::size_t>(5, idx.size());
     std::partial_sort(idx.begin(), idx.begin() + k, idx.end(), [&](int a, int b) { return vals[a] < vals[b]; });
-    std::vector<CellHandle> live;
-    for (CellHandle c : _m.cells()) live.push_back(c);
     for (std::size_t i = 0; i < k; ++i) {
       report_.worst_cells.push_back(idx[i]);
       report_.worst_values.push_back(vals[idx[i]]);
