@@ -38,4 +38,11 @@ public:
   using Error::Error;
 };
 
+/// The cut could not reach a valid mesh (an inverted or twisted hex, a hex inside the tool or a
+/// non-manifold boundary remains after every relaxation step). what() names where.
+class InvalidCutError : public Error {
+public:
+  using Error::Error;
+};
+
 } // namespace hexcut

@@ -9,6 +9,15 @@
 
 namespace hexcut {
 
+/// One place where the cut gave up exactness for validity.
+struct RelaxedEntity {
+  std::string step;    ///< widen, unmatch_curve, unmatch_face
+  std::string entity;  ///< point, curve, face, boundary or region
+  int id = -1;         ///< NAGES point / edge id, tool or boundary patch id, or -1
+  Vec3 at = Vec3::Zero();
+  std::string reason;  ///< inverted hex, twisted hex
+};
+
 struct StageReport {
   std::string name;
   double seconds = 0;
@@ -36,6 +45,14 @@ struct CutReport {
     std::size_t checked = 0, twisted = 0, undecided = 0;
     double min_sampled = 1.0;  ///< least det J / (|x_u||x_v||x_w|) over the 27+ sampled points
   } validity;
+  /// The verdict of ResultCheck.hh on the output: valid = none of the counts below.
+  bool valid = true;
+  struct Check {
+    std::size_t inverted = 0, twisted = 0, inside_tool = 0, nonmanifold_edges = 0, overfull_faces = 0;
+  } check;
+  std::vector<int> invalid_cells;       ///< output cell ids that break validity (empty when valid)
+  std::string invalid_reason;           ///< one line: what and where, when not valid
+  std::vector<RelaxedEntity> relaxed;   ///< where exactness was given up for validity, and why
   std::vector<StageReport> stages;
   double seconds_total = 0;
   /// Filled by programs around the cut (the CLI: reading, checks, topology, writing), if any.
@@ -84,6 +101,20 @@ inline std::string to_json(const CutReport& _r) {
   s += "  \"validity\": {\"checked\": " + std::to_string(_r.validity.checked) + ", \"twisted\": " +
        std::to_string(_r.validity.twisted) + ", \"undecided\": " + std::to_string(_r.validity.undecided) +
        ", \"min_sampled_sj\": " + jnum(_r.validity.min_sampled) + "},\n";
+  s += "  \"valid\": " + std::string(_r.valid ? "true" : "false") + ",\n";
+  s += "  \"check\": {\"inverted\": " + std::to_string(_r.check.inverted) + ", \"twisted\": " +
+       std::to_string(_r.check.twisted) + ", \"inside_tool\": " + std::to_string(_r.check.inside_tool) +
+       ", \"nonmanifold_edges\": " + std::to_string(_r.check.nonmanifold_edges) +
+       ", \"overfull_faces\": " + std::to_string(_r.check.overfull_faces) + "},\n";
+  if (!_r.valid) s += "  \"invalid_reason\": " + detail::jstr(_r.invalid_reason) + ",\n";
+  s += "  \"relaxed\": [";
+  for (std::size_t i = 0; i < _r.relaxed.size(); ++i) {
+    const auto& e = _r.relaxed[i];
+    s += std::string(i ? ", " : "") + "{\"step\": " + detail::jstr(e.step) + ", \"entity\": " + detail::jstr(e.entity) +
+         ", \"id\": " + std::to_string(e.id) + ", \"at\": [" + jnum(e.at.x()) + ", " + jnum(e.at.y()) + ", " +
+         jnum(e.at.z()) + "], \"reason\": " + detail::jstr(e.reason) + "}";
+  }
+  s += "],\n";
   s += "  \"sj_histogram\": {\"lo\": -1, \"hi\": 1, \"counts\": [";
   for (std::size_t i = 0; i < _r.histogram.size(); ++i) s += (i ? ", " : "") + std::to_string(_r.histogram[i]);
   s += "]},\n  \"worst_hexes\": [";

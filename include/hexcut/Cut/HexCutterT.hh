@@ -11,6 +11,7 @@
 #include <hexcut/Core/Memory.hh>
 #include <hexcut/Core/Parallel.hh>
 #include <hexcut/Cut/CellDeletion.hh>
+#include <hexcut/Cut/CornerPillowing.hh>
 #include <hexcut/Cut/CutReport.hh>
 #include <hexcut/Cut/CutSurface.hh>
 #include <hexcut/Cut/CutTraits.hh>
@@ -19,29 +20,55 @@
 #include <hexcut/Cut/Nages.hh>
 #include <hexcut/Cut/Pillowing.hh>
 #include <hexcut/Cut/PointMatching.hh>
+#include <hexcut/Cut/Relaxation.hh>
+#include <hexcut/Cut/ResultCheck.hh>
 #include <hexcut/Cut/Smoothing.hh>
 #include <hexcut/Quality/Validity.hh>
-#include <cstdlib>
+#include <hexcut/Tool/ToolCheck.hh>
 #include <functional>
 #include <limits>
 #include <memory>
 
 namespace hexcut {
 
+namespace detail {
+/// Does the kernel offer `static optional<string> self_intersection(const Tool&)`?
+template <class K, class T, class = void>
+struct has_self_intersection : std::false_type {};
+template <class K, class T>
+struct has_self_intersection<K, T, std::void_t<decltype(K::self_intersection(std::declval<const T&>()))>> : std::true_type {};
+}  // namespace detail
+
 /// Run-time knobs of a cut.
 struct CutOptions {
   double feature_angle_deg = 30.0;  ///< dihedral angle above which an edge is sharp (tool and mesh)
+  /// Intersection lines are closed loops; dangling ends nearer than this (x h) are numerical
+  /// gaps and get joined (half a cell: the mesh cannot resolve a shorter piece anyway).
+  double nages_gap_close = 0.5;
   PillowMode pillow = PillowMode::Auto;
   /// Auto: no pillow layer when matching alone leaves every kept hex at the cut at least this
   /// good (and none inverted); the layer's own hexes would only lower the minimum there.
   double pillow_skip_min = 0.5;
+  /// Pillow the hexes whose boundary quad has three nodes on one curve (CornerPillowing.hh).
+  bool pillow_corners = true;
   int smoothing_rings = 4;          ///< nodes within this many edges of the cut may move
   double delete_depth = 0.05;       ///< a hex goes when a node is deeper than this (x h) in the tool
   double active_distance = 2.5;     ///< input nodes farther than this (x h) from the tool keep their coordinates
   SmoothingOptions smoothing;
+  RelaxOptions relax;               ///< the validity-first steps after smoothing (Relaxation.hh)
+  /// What cut() does when no valid mesh was reached: throw InvalidCutError (the default, so no
+  /// caller gets an invalid mesh unawares) or keep it, with report().valid false and the bad
+  /// hexes in report().invalid_cells.
+  bool throw_if_invalid = true;
+  /// Check the tool (closed, manifold, outward, not self-intersecting) before cutting. A caller
+  /// that checked it already (the command line, with the file name) may switch it off.
+  bool check_tool = true;
   bool stop_after_nages = false;
   /// Called at the start of each stage (progress lines on the command line).
   std::function<void(const std::string&)> on_stage;
+  /// Called with diagnostic lines (matched points and paths, bad hexes before relaxation); the
+  /// library itself never prints.
+  std::function<void(const std::string&)> on_debug;
 };
 
 template <class Mesh = HexMesh, class Traits = void>
@@ -119,6 +146,14 @@ private:
   }
 
 
+  void set_verdict(const Mesh& _m, const ResultCheck& _c) {
+    report_.valid = _c.valid();
+    report_.check = {_c.inverted.size(), _c.twisted.size(), _c.inside_tool.size(), _c.nonmanifold_edges, _c.overfull_faces};
+    report_.invalid_cells.clear();
+    for (CellHandle c : _c.bad_cells()) report_.invalid_cells.push_back(c.idx());
+    report_.invalid_reason = report_.valid ? std::string() : "the cut could not reach a valid mesh: " + describe(_c, _m);
+  }
+
   Weights weights_;
   CutOptions opt_;
   Nages nages_;
@@ -132,6 +167,11 @@ const CutReport& HexCutterT<Mesh, Traits>::cut(Mesh& _m, const ToolMesh& _tool) 
   report_ = CutReport{};
   report_.n_hex_in = _m.n_cells();
   report_.n_nodes_in = _m.n_vertices();
+  if (opt_.check_tool) {
+    hexcut::check_tool(_tool, "tool");
+    if constexpr (detail::has_self_intersection<Kernel, ToolMesh>::value)
+      if (auto bad = Kernel::self_intersection(_tool)) throw ToolError("tool: " + *bad);
+  }
 
   // ---- setup: tool features, kernels, the input boundary ----
   FeatureGraph fg;
@@ -149,17 +189,19 @@ const CutReport& HexCutterT<Mesh, Traits>::cut(Mesh& _m, const ToolMesh& _tool) 
                  {"mesh_boundary_patches", double(bm.n_patches)}, {"mesh_sharp_curves", double(bm.sharp_curves.size())}};
   });
   report_.quality_in = mesh_quality(_m);
+  if (report_.quality_in.inverted > 0)
+    report_.notice = std::to_string(report_.quality_in.inverted) + " input hexes are inverted or degenerate";
 
   // ---- stage 1: NAGES ----
   timed("nages", [&](StageReport& st) {
-    nages_ = compute_nages(_m, bm, _tool, fg, *tk, *bk);
+    nages_ = compute_nages(_m, bm, _tool, fg, *tk, *bk, opt_.nages_gap_close);
     report_.nages_gp = nages_.count(NagesKind::gp);
     report_.nages_ip = nages_.count(NagesKind::ip);
     report_.nages_ge = nages_.count(NagesKind::ge);
     report_.nages_il = nages_.count(NagesKind::il);
     report_.nages_f = nages_.count(NagesKind::f);
     st.counts = {{"gp", double(report_.nages_gp)}, {"ip", double(report_.nages_ip)}, {"ge", double(report_.nages_ge)},
-                 {"il", double(report_.nages_il)}, {"f", double(report_.nages_f)}};
+                 {"il", double(report_.nages_il)}, {"f", double(report_.nages_f)}, {"gaps_closed", double(nages_.gaps_closed)}};
     double dev = 0;
     for (const auto& e : nages_.edges) dev = std::max(dev, e.spline_deviation);
     st.counts.emplace_back("spline_max_deviation_h", bm.h > 0 ? dev / bm.h : 0.0);
@@ -260,17 +302,25 @@ const CutReport& HexCutterT<Mesh, Traits>::cut(Mesh& _m, const ToolMesh& _tool) 
     match_edges(_m, bm, nages_, Q, finder, patch_normal, S);
     st.counts = {{"matched", double(S.edges_matched)}, {"failed", double(S.edges_failed)}};
   });
-  if (std::getenv("HEXCUT_DEBUG")) {
+  if (opt_.on_debug) {
+    char b[256];
     for (std::size_t p = 0; p < nages_.points.size(); ++p) {
       int n = S.point_node[p];
       Vec3 o = n >= 0 ? _m.point(Q.nodes[n]) : Vec3(0, 0, 0);
-      std::fprintf(stderr, "point %zu kind %d at (%g %g %g) -> node %d at (%g %g %g)\n", p, int(nages_.points[p].kind),
-                   nages_.points[p].p.x(), nages_.points[p].p.y(), nages_.points[p].p.z(), n, o.x(), o.y(), o.z());
+      std::snprintf(b, sizeof b, "point %zu kind %d at (%g %g %g) -> node %d at (%g %g %g)", p, int(nages_.points[p].kind),
+                    nages_.points[p].p.x(), nages_.points[p].p.y(), nages_.points[p].p.z(), n, o.x(), o.y(), o.z());
+      opt_.on_debug(b);
     }
     for (std::size_t e = 0; e < nages_.edges.size(); ++e) {
-      std::fprintf(stderr, "edge %zu kind %d p0 %d p1 %d path", e, int(nages_.edges[e].kind), nages_.edges[e].p0, nages_.edges[e].p1);
-      for (int n : S.edge_nodes[e]) { Vec3 o = _m.point(Q.nodes[n]); std::fprintf(stderr, " (%.4g %.4g %.4g)", o.x(), o.y(), o.z()); }
-      std::fprintf(stderr, "\n");
+      std::snprintf(b, sizeof b, "edge %zu kind %d p0 %d p1 %d closed %d path", e, int(nages_.edges[e].kind), nages_.edges[e].p0,
+                    nages_.edges[e].p1, int(nages_.edges[e].curve.closed()));
+      std::string line = b;
+      for (int n : S.edge_nodes[e]) {
+        Vec3 o = _m.point(Q.nodes[n]);
+        std::snprintf(b, sizeof b, " (%.4g %.4g %.4g)", o.x(), o.y(), o.z());
+        line += b;
+      }
+      opt_.on_debug(line);
     }
   }
   QualityStats matched;
@@ -361,6 +411,39 @@ const CutReport& HexCutterT<Mesh, Traits>::cut(Mesh& _m, const ToolMesh& _tool) 
     st.quality = cells_quality(_m, region);
   });
 
+  // ---- stage 4b: pillow the hexes left with three nodes on one curve ----
+  if (opt_.pillow_corners)
+    timed("pillow_corners", [&](StageReport& st) {
+      auto project = [&](const NodeConstraint& _k, const Vec3& _p) -> Vec3 {
+        if (_k.kind == NodeConstraint::ToolPatch) return _k.id >= 0 ? tk->closest_on_patch(_p, _k.id).point : tk->closest(_p).point;
+        if (_k.kind == NodeConstraint::MeshPatch) return bk->closest_on_patch(_p, _k.id).point;
+        if (_k.kind == NodeConstraint::ToolCurve) return nages_.edges[_k.id].curve.project(_p).point;
+        return _p;
+      };
+      auto patch_at = [&](const Vec3& _p) {
+        auto c = tk->closest(_p);
+        return c.face >= 0 ? fg.face_patch[c.face] : -1;
+      };
+      const std::size_t nc0 = _m.n_cells();
+      auto r = pillow_curve_corners(_m, nages_, P.constraint, P.active, project, patch_at);
+      st.counts = {{"shrink_hexes", double(r.n_shrink)}, {"new_hexes", double(r.n_new_hexes)},
+                   {"new_nodes", double(r.n_new_nodes)}, {"skipped", double(r.n_skipped)}};
+      if (r.n_shrink) {
+        region = cells_at(_m, P.active);
+        std::vector<CellHandle> added;
+        for (std::size_t c = nc0 - r.n_shrink; c < _m.n_cells_storage(); ++c) added.push_back(CellHandle(int(c)));
+        st.has_quality = !added.empty();
+        st.quality_of = "the pillowed hexes and their new layer";
+        st.quality = cells_quality(_m, added);
+        if (opt_.on_debug)
+          for (CellHandle c : added) {
+            double q = Quality::evaluate(_m.cell_points(c));
+            if (q < 0.05) opt_.on_debug("corner pillow hex " + std::to_string(c.idx()) + " sj " + std::to_string(q) +
+                                        (c.idx() >= int(_m.n_cells_storage() - r.n_shrink) ? " (shrunk S hex)" : " (layer)"));
+          }
+      }
+    });
+
   // ---- stage 5: constrained smoothing of the changed region ----
   timed("smooth", [&](StageReport& st) {
     ConstrainedSmootherT<Mesh, Kernel, Kernel, Quality> sm(_m, bm, nages_, *tk, *bk, P.constraint, P.active);
@@ -371,7 +454,37 @@ const CutReport& HexCutterT<Mesh, Traits>::cut(Mesh& _m, const ToolMesh& _tool) 
     st.quality_of = "hexes of the changed region";
     st.quality = cells_quality(_m, region);
   });
-  return finish();
+
+  // ---- validity first: check, relax where needed, and say what was given up ----
+  timed("relax", [&](StageReport& st) {
+    ResultCheck chk = check_result(_m, *tk, region, opt_.relax.acceptable_sj);
+    st.counts = {{"bad_before", double(chk.bad_cells().size())}, {"poor_before", double(chk.poor.size())}};
+    if (opt_.on_debug) {
+      static const char* kinds[] = {"free", "fixed", "tool_patch", "tool_curve", "mesh_patch", "mesh_curve", "near_boundary"};
+      for (CellHandle c : chk.bad_cells()) {
+        std::string line = "bad hex " + std::to_string(c.idx()) + " sj " + std::to_string(Quality::evaluate(_m.cell_points(c))) + ":";
+        for (VertexHandle v : _m.cell_vertices(c)) {
+          const auto& k = P.constraint[v.idx()];
+          char b[160];
+          std::snprintf(b, sizeof b, " [%d %s %d (%.4g %.4g %.4g)]", v.idx(), kinds[k.kind], k.id, _m.point(v).x(), _m.point(v).y(),
+                        _m.point(v).z());
+          line += b;
+        }
+        opt_.on_debug(line);
+      }
+    }
+    if (!chk.inverted.empty() || !chk.twisted.empty() || !chk.poor.empty()) {
+      RelaxationT<Mesh, Kernel, Kernel, Quality> rx(_m, bm, nages_, *tk, *bk, P.constraint, P.active);
+      chk = rx.run(std::move(chk), region, opt_.relax, opt_.smoothing, report_.relaxed);
+    }
+    st.counts.emplace_back("relaxed", double(report_.relaxed.size()));
+    st.counts.emplace_back("bad_after", double(chk.bad_cells().size()));
+    st.counts.emplace_back("poor_after", double(chk.poor.size()));
+    set_verdict(_m, chk);
+  });
+  finish();
+  if (!report_.valid && opt_.throw_if_invalid) throw InvalidCutError(report_.invalid_reason);
+  return report_;
 }
 
 }  // namespace hexcut

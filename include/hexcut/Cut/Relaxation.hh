@@ -1,0 +1,133 @@
+#pragma once
+/// \file Relaxation.hh
+/// Validity first: when the full method leaves an inverted or twisted hex, the cut degrades
+/// around it, one readable step at a time, until the mesh is valid:
+///  1. `widen`: the nodes within `widen_rings` edges of a bad hex may move (also those frozen
+///     for locality) and the region is smoothed again;
+///  2. `unmatch_curve`: the bad hexes' nodes bound to a NAGES point or curve slide on the tool
+///     surface instead (the feature is left locally unmatched; the surface still is);
+///  3. `unmatch_face`: those nodes and their neighbours are freed from the tool and from the
+///     input boundary (the surface is left locally unmatched);
+/// each step followed by smoothing, which untangles first (an inverted hex scores below any
+/// valid one). Every relaxed entity is listed with its kind, id, position and reason, so a user
+/// sees exactly where the result is not exact. Mesh corners never move.
+#include <hexcut/Cut/CutReport.hh>
+#include <hexcut/Cut/ResultCheck.hh>
+#include <hexcut/Cut/Smoothing.hh>
+#include <string>
+
+namespace hexcut {
+
+struct RelaxOptions {
+  /// Rings of edges around a bad hex that a relaxation step may move: one ring lets the hex's
+  /// own nodes move against fixed neighbours; two give the neighbours room to follow.
+  int widen_rings = 2;
+  /// Hexes below this scaled Jacobian (valid but poor) get the `widen` step too, never an
+  /// unmatching one: 0.2 is the paper's line between bad and acceptable elements.
+  double acceptable_sj = 0.2;
+  bool enabled = true;
+};
+
+template <class Mesh, class ToolKernel, class BKernel, class Quality = ScaledJacobian>
+class RelaxationT {
+public:
+  RelaxationT(Mesh& _m, const BoundaryModelT<Mesh>& _bm, const Nages& _N, const ToolKernel& _tk, const BKernel& _bk,
+              std::vector<NodeConstraint>& _c, std::vector<unsigned char>& _active)
+      : m_(_m), bm_(_bm), N_(_N), tk_(_tk), bk_(_bk), c_(_c), active_(_active) {}
+
+  /// Runs the steps while `_check` finds inverted or twisted hexes. `_region` (the hexes whose
+  /// twist is checked) grows by the hexes the steps touch. Returns the final check.
+  ResultCheck run(ResultCheck _check, std::vector<CellHandle>& _region, const RelaxOptions& _o,
+                  const SmoothingOptions& _so, std::vector<RelaxedEntity>& _log) {
+    static const char* steps[] = {"widen", "unmatch_curve", "unmatch_face"};
+    for (const char* step : steps) {
+      std::vector<CellHandle> bad(_check.inverted);
+      bad.insert(bad.end(), _check.twisted.begin(), _check.twisted.end());
+      const bool widen = std::string(step) == "widen";
+      if (widen) bad.insert(bad.end(), _check.poor.begin(), _check.poor.end());
+      if (bad.empty() || !_o.enabled) break;
+      // per cell: 0 fine, 1 inverted, 2 twisted, 3 poor (the reason logged for its nodes)
+      std::vector<unsigned char> is_bad(m_.n_cells_storage(), 0);
+      for (CellHandle c : _check.inverted) is_bad[c.idx()] = 1;
+      for (CellHandle c : _check.twisted) is_bad[c.idx()] = 2;
+      if (widen) for (CellHandle c : _check.poor) is_bad[c.idx()] = 3;
+      auto reason = [&](VertexHandle v) {
+        static const char* why[] = {"", "inverted hex", "twisted hex", "poor hex"};
+        int r = 0;
+        for (CellHandle c : m_.vertex_cells(v))
+          if (is_bad[c.idx()] && (r == 0 || is_bad[c.idx()] < r)) r = is_bad[c.idx()];
+        return std::string(why[r]);
+      };
+      // the nodes of the bad hexes, then rings around them
+      std::vector<int> ring(m_.n_vertices(), -1), front;
+      for (CellHandle c : bad)
+        for (VertexHandle v : m_.cell_vertices(c))
+          if (ring[v.idx()] < 0) { ring[v.idx()] = 0; front.push_back(v.idx()); }
+      for (int r = 1; r <= _o.widen_rings; ++r) {
+        std::vector<int> next;
+        for (int v : front)
+          for (EdgeHandle e : m_.vertex_edges(VertexHandle(v))) {
+            int o = m_.edge_other(e, VertexHandle(v)).idx();
+            if (ring[o] < 0) { ring[o] = r; next.push_back(o); }
+          }
+        front.swap(next);
+      }
+      std::vector<unsigned char> local(m_.n_vertices(), 0);
+      for (std::size_t v = 0; v < ring.size(); ++v) {
+        if (ring[v] < 0) continue;
+        local[v] = 1;
+        active_[v] = 1;
+        NodeConstraint& c = c_[v];
+        const bool corner = c.kind == NodeConstraint::Fixed && c.id < 0;
+        if (corner) continue;
+        const std::string st(step);
+        if (st == "unmatch_curve" && ring[v] == 0) {
+          if (c.kind == NodeConstraint::Fixed || c.kind == NodeConstraint::ToolCurve) {
+            _log.push_back({st, c.kind == NodeConstraint::Fixed ? "point" : "curve", c.id, m_.point(VertexHandle(int(v))),
+                            reason(VertexHandle(int(v)))});
+            c = NodeConstraint{NodeConstraint::ToolPatch, -1, 0};
+          }
+        } else if (st == "unmatch_face" && ring[v] <= 1) {
+          if (c.kind != NodeConstraint::Free) {
+            const bool tool = c.kind == NodeConstraint::ToolPatch || c.kind == NodeConstraint::ToolCurve ||
+                              c.kind == NodeConstraint::Fixed;
+            if (ring[v] == 0)
+              _log.push_back({st, tool ? "face" : "boundary", c.id, m_.point(VertexHandle(int(v))), reason(VertexHandle(int(v)))});
+            c = NodeConstraint{};
+          }
+        }
+      }
+      if (widen)
+        _log.push_back({step, "region", -1, centroid(bad[0]), std::to_string(bad.size()) + " bad hexes"});
+      // smooth the local nodes only; add their hexes to the region whose twist is checked
+      std::vector<unsigned char> seen(m_.n_cells_storage(), 0);
+      for (CellHandle c : _region) if (c.idx() < int(seen.size())) seen[c.idx()] = 1;
+      for (std::size_t v = 0; v < local.size(); ++v)
+        if (local[v])
+          for (CellHandle c : m_.vertex_cells(VertexHandle(int(v))))
+            if (!seen[c.idx()]) { seen[c.idx()] = 1; _region.push_back(c); }
+      ConstrainedSmootherT<Mesh, ToolKernel, BKernel, Quality> sm(m_, bm_, N_, tk_, bk_, c_, local);
+      SmoothingOptions so = _so;
+      so.target_min = 1.0;  // optimise every local node, not only those below the usual target
+      sm.run(so);
+      _check = check_result(m_, tk_, _region, _o.acceptable_sj);
+    }
+    return _check;
+  }
+
+private:
+  Vec3 centroid(CellHandle _c) const {
+    Vec3 g = Vec3::Zero();
+    for (const auto& p : m_.cell_points(_c)) g += p / 8.0;
+    return g;
+  }
+  Mesh& m_;
+  const BoundaryModelT<Mesh>& bm_;
+  const Nages& N_;
+  const ToolKernel& tk_;
+  const BKernel& bk_;
+  std::vector<NodeConstraint>& c_;
+  std::vector<unsigned char>& active_;
+};
+
+}  // namespace hexcut
