@@ -16,6 +16,7 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <tuple>
 #include <unordered_map>
 
 namespace hexcut {
@@ -57,6 +58,7 @@ struct Nages {
   std::vector<NagesEdge> edges;
   std::vector<NagesFace> faces;
   std::vector<int> excluded_patches;  ///< tool patches lying on the mesh boundary
+  std::size_t gaps_closed = 0;        ///< dangling intersection-line ends joined
   double seconds = 0.0;
   std::size_t count(NagesKind k) const {
     std::size_t n = 0;
@@ -112,10 +114,11 @@ inline double point_segment_distance(const Vec3& p, const Vec3& a, const Vec3& b
 }  // namespace detail
 
 /// Computes the NAGES. `_tool_kernel` answers queries on the tool (patches set from `_fg`),
-/// `_mesh_kernel` on the mesh boundary surface `_bm.surface`.
+/// `_mesh_kernel` on the mesh boundary surface `_bm.surface`. `_gap_close` (x h): dangling
+/// ends of intersection lines closer than this are joined (see below).
 template <class Mesh, class ToolKernel, class MeshKernel>
 Nages compute_nages(const Mesh& _m, const BoundaryModelT<Mesh>& _bm, const ToolMesh& _tool, const FeatureGraph& _fg,
-                    const ToolKernel& _tool_kernel, const MeshKernel& _mesh_kernel) {
+                    const ToolKernel& _tool_kernel, const MeshKernel& _mesh_kernel, double _gap_close = 0.5) {
   auto t0 = std::chrono::steady_clock::now();
   Nages N;
   const double h = _bm.h;
@@ -147,6 +150,26 @@ Nages compute_nages(const Mesh& _m, const BoundaryModelT<Mesh>& _bm, const ToolM
   };
 
   // ---- il: tool surface x mesh boundary triangles ----
+  // A piece of tool surface x mesh boundary is a new line only where it separates kept
+  // boundary (strictly outside the tool) from removed boundary (inside or on the tool). A tool
+  // face coplanar with the mesh boundary also meets the boundary faces along their edges
+  // (the sharp edge of the mesh, a grid line) and there both sides are removed: no new line.
+  const double side_step = 0.01 * h, on_tol = 1e-6 * h;
+  auto outside_strictly = [&](const Vec3& _p) {
+    return _tool_kernel.side(_p) > 0 && !_tool_kernel.within(_p, on_tol);
+  };
+  auto separates = [&](const Vec3& _p, const Vec3& _q, std::size_t _bi) {
+    const Vec3 m = 0.5 * (_p + _q);
+    Vec3 d = (_q - _p).cross(_bm.normal[_bi]);
+    if (d.norm() <= 0) return true;
+    d *= side_step / d.norm();
+    bool out = false, in = false;
+    for (const Vec3& x : {Vec3(m + d), Vec3(m - d)}) {
+      const Vec3 y = _mesh_kernel.closest(x).point;  // back on the mesh boundary
+      (outside_strictly(y) ? out : in) = true;
+    }
+    return out && in;
+  };
   struct Seg { int a, b; int tool_patch, mesh_patch, bface; };
   std::vector<Seg> segs;
   detail::PointWelder welder(tol * 10);
@@ -165,6 +188,7 @@ Nages compute_nages(const Mesh& _m, const BoundaryModelT<Mesh>& _bm, const ToolM
       auto cuts = _tool_kernel.triangle_intersection(_m.point(fv[tri[0]]), _m.point(fv[tri[1]]), _m.point(fv[tri[2]]));
       for (auto& [p, q] : cuts) {
         if ((p - q).norm() <= tol) continue;
+        if (!separates(p, q, bi)) continue;
         int a = weld(p, int(bi)), b = weld(q, int(bi));
         if (a == b) continue;
         segs.push_back({std::min(a, b), std::max(a, b), tool_patch_at(0.5 * (p + q)), _bm.patch[bi], int(bi)});
@@ -176,6 +200,30 @@ Nages compute_nages(const Mesh& _m, const BoundaryModelT<Mesh>& _bm, const ToolM
   const auto& wp = welder.points();
   std::vector<std::vector<int>> adj(wp.size());
   for (std::size_t s = 0; s < segs.size(); ++s) { adj[segs[s].a].push_back(int(s)); adj[segs[s].b].push_back(int(s)); }
+  // The tool surface and the mesh boundary are both closed, so their intersection is made of
+  // closed loops: a line that just ends is a gap left by a degenerate triangle-triangle case
+  // (a tool vertex on a quad diagonal, say). Join each dangling end to the nearest other one,
+  // closest pairs first, when they are nearer than the mesh can resolve (_gap_close x h);
+  // else the gap would become two junctions and a curve matched the short way round.
+  {
+    std::vector<int> dangling;
+    for (std::size_t v = 0; v < wp.size(); ++v) if (adj[v].size() == 1) dangling.push_back(int(v));
+    std::vector<std::tuple<double, int, int>> pairs;
+    for (std::size_t i = 0; i < dangling.size(); ++i)
+      for (std::size_t j = i + 1; j < dangling.size(); ++j) {
+        double d = (wp[dangling[i]] - wp[dangling[j]]).norm();
+        if (d <= _gap_close * h) pairs.emplace_back(d, dangling[i], dangling[j]);
+      }
+    std::sort(pairs.begin(), pairs.end());
+    for (auto [d, a, b] : pairs) {
+      if (adj[a].size() != 1 || adj[b].size() != 1) continue;
+      const Seg& sa = segs[adj[a][0]];
+      segs.push_back({std::min(a, b), std::max(a, b), sa.tool_patch, sa.mesh_patch, sa.bface});
+      adj[a].push_back(int(segs.size()) - 1);
+      adj[b].push_back(int(segs.size()) - 1);
+      ++N.gaps_closed;
+    }
+  }
   auto label_of = [&](int s) { return std::make_pair(segs[s].tool_patch, segs[s].mesh_patch); };
   std::vector<unsigned char> junction(wp.size(), 0);
   std::vector<int> junction_curve(wp.size(), -1);

@@ -45,6 +45,10 @@ public:
       for (auto [nb, e] : _g.adj[o]) {
         if (!_g.edge_allowed[e] || closed[nb]) continue;
         if (nb != _r.to && !_g.usable(nb)) continue;
+        // the goal counts only at the curve's far end: where the two ends of a curve lie close
+        // together (a loop split at one junction), stepping onto the goal early would match
+        // the whole curve with one short edge
+        if (nb == _r.to && L - s[o] > win) continue;
         auto pr = C.project_near(_g.pos[nb], s[o], win);
         // Turning inside a quad puts three of its nodes on the curve: fine where the curve
         // itself turns that much (a circle a few cells wide), flat where it is straight.
