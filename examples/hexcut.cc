@@ -172,7 +172,7 @@ int main(int argc, char** argv) {
     rep.unchanged = !changed;
 
     if (!args.output.empty()) {
-      if (!args.quiet)
+      if (!args.quiet && rep.valid)  // an invalid run says one line, below
         for (const auto& n : notices) std::fprintf(stderr, "hexcut: notice: %s\n", n.c_str());
       if (rep.valid || args.keep_invalid) {
         mesh.release_topology();  // not needed to write; keeps the peak memory down

@@ -27,8 +27,11 @@ def main():
         if verdict == "PASS":
             r[1] += 1
             continue
-        if "exit code 3" in l:
+        if "exit code 3:" in l:
             r[2] += 1
+            continue
+        if "exit code" in l or "timeout" in l:  # crashed, refused, hung: no mesh to judge
+            r[5] += 1
             continue
         ej = os.path.join(out, name + ".eval.json")
         if os.path.exists(ej):

@@ -52,6 +52,21 @@ if(HEXCUT_BUILD_EXAMPLES)
       $<TARGET_FILE:hexcut-info> $<TARGET_FILE:hexcut-cli> ${_hexcut_shared}/eval)
   set_tests_properties(hexcut_cli_bad_inputs PROPERTIES TIMEOUT 600 LABELS cli SKIP_RETURN_CODE 77)
 
+  # Validity first on the command line: exit 3 and --keep-invalid on a void, several tools per run.
+  add_test(NAME hexcut_cli_validity
+    COMMAND ${HEXCUT_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/validity_cli.sh
+      $<TARGET_FILE:hexcut-cli> ${PROJECT_SOURCE_DIR}/examples/data)
+  set_tests_properties(hexcut_cli_validity PROPERTIES TIMEOUT 300 LABELS cli)
+
+  if(EXISTS ${_hexcut_shared}/eval/gen_family.py)
+    # One case of each random family (fixed seed), judged by the evaluator: never an invalid
+    # mesh with exit 0 (scripts/families.sh runs whole batches).
+    add_test(NAME hexcut_families
+      COMMAND ${HEXCUT_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/families_ctest.sh
+        $<TARGET_FILE:hexcut-cli> ${_hexcut_shared}/eval ${CMAKE_CURRENT_BINARY_DIR}/families)
+    set_tests_properties(hexcut_families PROPERTIES TIMEOUT 1800 LABELS "cli;eval" SKIP_RETURN_CODE 77)
+  endif()
+
   if(EXISTS ${_hexcut_shared}/eval/evaluate.py)
     # hexcut-info --json vs ../shared/eval/evaluate.py on every case mesh (and a jittered copy).
     add_test(NAME hexcut_info_vs_eval

@@ -93,3 +93,20 @@ TEST_CASE("weights: paper defaults, compile-time and run-time variants") {
   REQUIRE(p.size() == 9);
   for (int v : p) CHECK(bend.project(g.pos[v]).dist < 1e-12);
 }
+
+TEST_CASE("A*: a curve whose ends nearly meet is followed the long way round, not shortcut") {
+  // a square loop of side 6 on the 9x9 grid, open by one unit between its two ends (1,1) and
+  // (2,1): the ends are neighbours in the graph, yet the path must walk the whole loop
+  PathGraph g = grid_graph(9);
+  Curve c({Vec3(2, 1, 0), Vec3(7, 1, 0), Vec3(7, 7, 0), Vec3(1, 7, 0), Vec3(1, 1, 0)});
+  PathRequest r;
+  r.curve = &c;
+  r.from = 2 + 9 * 1;
+  r.to = 1 + 9 * 1;
+  r.h = 1.0;
+  auto path = AStarPathFinder().find(g, r);
+  REQUIRE(path.size() == 24);  // 23 unit edges: the whole loop
+  CHECK(path.front() == r.from);
+  CHECK(path.back() == r.to);
+  for (int n : path) CHECK(c.project(g.pos[n]).dist < 1e-12);  // every node on the curve
+}

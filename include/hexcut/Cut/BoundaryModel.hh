@@ -18,7 +18,10 @@ struct NodeConstraint {
   /// NearBoundary: within a tolerance of the input boundary, not on it. Used for the inner twin of
   /// a junction where intersection lines meet at a narrow angle: on the boundary its pillow
   /// edge would run along a sharp edge and flatten the hex at the junction.
-  enum Kind : unsigned char { Free = 0, Fixed, ToolPatch, ToolCurve, MeshPatch, MeshCurve, NearBoundary };
+  /// NearToolCurve / NearPoint: within a tolerance of a NAGES curve or point, on the surface
+  /// that carries it (the tool for ge and gp, the input boundary for il and ip). The validity
+  /// fallback loosens a feature this way before it gives it up (Relaxation.hh).
+  enum Kind : unsigned char { Free = 0, Fixed, ToolPatch, ToolCurve, MeshPatch, MeshCurve, NearBoundary, NearToolCurve, NearPoint };
   Kind kind = Free;
   int id = -1;      ///< patch or curve id (in the tool's or the mesh boundary's numbering)
   double s = 0.0;   ///< arc-length parameter on a curve (a hint for the next projection)

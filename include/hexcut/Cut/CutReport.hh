@@ -11,7 +11,7 @@ namespace hexcut {
 
 /// One place where the cut gave up exactness for validity.
 struct RelaxedEntity {
-  std::string step;    ///< widen, unmatch_curve, unmatch_face
+  std::string step;    ///< widen, loosen, unmatch_curve, unmatch_face
   std::string entity;  ///< point, curve, face, boundary or region
   int id = -1;         ///< NAGES point / edge id, tool or boundary patch id, or -1
   Vec3 at = Vec3::Zero();

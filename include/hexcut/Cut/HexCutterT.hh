@@ -276,10 +276,21 @@ const CutReport& HexCutterT<Mesh, Traits>::cut(Mesh& _m, const ToolMesh& _tool) 
     throw Error("the tool swallows the whole mesh: all " + std::to_string(_m.n_cells()) + " hexes lie inside it");
   CutSurface Q = build_cut_surface(_m, bm, del.remove, inside);
   if (Q.empty()) {
+    // No hex goes. Unchanged is the right answer only if no hex holds tool material either (a
+    // tool smaller than a hex, between its nodes, is a void the mesh cannot resolve).
+    ResultCheck chk = check_result(_m, *tk, {});
     report_.unchanged = true;
-    report_.notice = nages_.empty() ? "the tool misses the mesh; the mesh is unchanged"
-                                    : "the tool only touches the mesh; the mesh is unchanged";
-    return finish();
+    if (!chk.inside_tool.empty()) {
+      set_verdict(_m, chk);
+      report_.invalid_reason += " (the tool lies between the nodes of these hexes: refine the mesh there)";
+      report_.notice = "the tool lies inside hexes without reaching their nodes";
+    } else {
+      report_.notice = nages_.empty() ? "the tool misses the mesh; the mesh is unchanged"
+                                      : "the tool only touches the mesh; the mesh is unchanged";
+    }
+    finish();
+    if (!report_.valid && opt_.throw_if_invalid) throw InvalidCutError(report_.invalid_reason);
+    return report_;
   }
 
   // ---- stage 2: matching (points, edges, faces) ----
@@ -438,8 +449,17 @@ const CutReport& HexCutterT<Mesh, Traits>::cut(Mesh& _m, const ToolMesh& _tool) 
         if (opt_.on_debug)
           for (CellHandle c : added) {
             double q = Quality::evaluate(_m.cell_points(c));
-            if (q < 0.05) opt_.on_debug("corner pillow hex " + std::to_string(c.idx()) + " sj " + std::to_string(q) +
-                                        (c.idx() >= int(_m.n_cells_storage() - r.n_shrink) ? " (shrunk S hex)" : " (layer)"));
+            if (q < 0.05) {
+              std::string line = "corner pillow hex " + std::to_string(c.idx()) + " sj " + std::to_string(q) +
+                                 (c.idx() >= int(_m.n_cells_storage() - r.n_shrink) ? " (shrunk S hex)" : " (layer)");
+              for (VertexHandle v : _m.cell_vertices(c)) {
+                char b[128];
+                std::snprintf(b, sizeof b, " [%d k%d %d (%.4g %.4g %.4g)]", v.idx(), int(P.constraint[v.idx()].kind),
+                              P.constraint[v.idx()].id, _m.point(v).x(), _m.point(v).y(), _m.point(v).z());
+                line += b;
+              }
+              opt_.on_debug(line);
+            }
           }
       }
     });
@@ -460,7 +480,7 @@ const CutReport& HexCutterT<Mesh, Traits>::cut(Mesh& _m, const ToolMesh& _tool) 
     ResultCheck chk = check_result(_m, *tk, region, opt_.relax.acceptable_sj);
     st.counts = {{"bad_before", double(chk.bad_cells().size())}, {"poor_before", double(chk.poor.size())}};
     if (opt_.on_debug) {
-      static const char* kinds[] = {"free", "fixed", "tool_patch", "tool_curve", "mesh_patch", "mesh_curve", "near_boundary"};
+      static const char* kinds[] = {"free", "fixed", "tool_patch", "tool_curve", "mesh_patch", "mesh_curve", "near_boundary", "near_tool_curve", "near_point"};
       for (CellHandle c : chk.bad_cells()) {
         std::string line = "bad hex " + std::to_string(c.idx()) + " sj " + std::to_string(Quality::evaluate(_m.cell_points(c))) + ":";
         for (VertexHandle v : _m.cell_vertices(c)) {

@@ -191,7 +191,11 @@ Nages compute_nages(const Mesh& _m, const BoundaryModelT<Mesh>& _bm, const ToolM
         if (!separates(p, q, bi)) continue;
         int a = weld(p, int(bi)), b = weld(q, int(bi));
         if (a == b) continue;
-        segs.push_back({std::min(a, b), std::max(a, b), tool_patch_at(0.5 * (p + q)), _bm.patch[bi], int(bi)});
+        // The tool face of the line is the one that enters the mesh there: probe a little inside
+        // the mesh. (On the line itself a tool face coplanar with the boundary is as near, and
+        // would alternate with the real one from piece to piece, making false junctions.)
+        const Vec3 probe = 0.5 * (p + q) - side_step * _bm.normal[bi];
+        segs.push_back({std::min(a, b), std::max(a, b), tool_patch_at(probe), _bm.patch[bi], int(bi)});
       }
     }
   }

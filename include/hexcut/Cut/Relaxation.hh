@@ -4,9 +4,12 @@
 /// around it, one readable step at a time, until the mesh is valid:
 ///  1. `widen`: the nodes within `widen_rings` edges of a bad hex may move (also those frozen
 ///     for locality) and the region is smoothed again;
-///  2. `unmatch_curve`: the bad hexes' nodes bound to a NAGES point or curve slide on the tool
+///  2. `loosen`: the nodes of the bad hexes (and their neighbours) bound to a NAGES point or
+///     curve may leave it by a fraction of h, on the surface that carries it (within that the
+///     feature still counts as matched; SmoothingOptions' near_curve_tol, near_point_tol);
+///  3. `unmatch_curve`: the bad hexes' nodes bound to a NAGES point or curve slide on the tool
 ///     surface instead (the feature is left locally unmatched; the surface still is);
-///  3. `unmatch_face`: those nodes and their neighbours are freed from the tool and from the
+///  4. `unmatch_face`: those nodes and their neighbours are freed from the tool and from the
 ///     input boundary (the surface is left locally unmatched);
 /// each step followed by smoothing, which untangles first (an inverted hex scores below any
 /// valid one). Every relaxed entity is listed with its kind, id, position and reason, so a user
@@ -39,7 +42,7 @@ public:
   /// twist is checked) grows by the hexes the steps touch. Returns the final check.
   ResultCheck run(ResultCheck _check, std::vector<CellHandle>& _region, const RelaxOptions& _o,
                   const SmoothingOptions& _so, std::vector<RelaxedEntity>& _log) {
-    static const char* steps[] = {"widen", "unmatch_curve", "unmatch_face"};
+    static const char* steps[] = {"widen", "loosen", "unmatch_curve", "unmatch_face"};
     for (const char* step : steps) {
       std::vector<CellHandle> bad(_check.inverted);
       bad.insert(bad.end(), _check.twisted.begin(), _check.twisted.end());
@@ -81,16 +84,26 @@ public:
         const bool corner = c.kind == NodeConstraint::Fixed && c.id < 0;
         if (corner) continue;
         const std::string st(step);
-        if (st == "unmatch_curve" && ring[v] == 0) {
-          if (c.kind == NodeConstraint::Fixed || c.kind == NodeConstraint::ToolCurve) {
-            _log.push_back({st, c.kind == NodeConstraint::Fixed ? "point" : "curve", c.id, m_.point(VertexHandle(int(v))),
+        if (st == "loosen" && ring[v] <= 1) {
+          if ((c.kind == NodeConstraint::Fixed && c.id >= 0) || c.kind == NodeConstraint::ToolCurve) {
+            if (ring[v] == 0)
+              _log.push_back({st, c.kind == NodeConstraint::Fixed ? "point" : "curve", c.id, m_.point(VertexHandle(int(v))),
+                              reason(VertexHandle(int(v)))});
+            c.kind = c.kind == NodeConstraint::Fixed ? NodeConstraint::NearPoint : NodeConstraint::NearToolCurve;
+          }
+        } else if (st == "unmatch_curve" && ring[v] == 0) {
+          if (c.kind == NodeConstraint::Fixed || c.kind == NodeConstraint::ToolCurve ||
+              c.kind == NodeConstraint::NearPoint || c.kind == NodeConstraint::NearToolCurve) {
+            const bool pt = c.kind == NodeConstraint::Fixed || c.kind == NodeConstraint::NearPoint;
+            _log.push_back({st, pt ? "point" : "curve", c.id, m_.point(VertexHandle(int(v))),
                             reason(VertexHandle(int(v)))});
             c = NodeConstraint{NodeConstraint::ToolPatch, -1, 0};
           }
         } else if (st == "unmatch_face" && ring[v] <= 1) {
           if (c.kind != NodeConstraint::Free) {
             const bool tool = c.kind == NodeConstraint::ToolPatch || c.kind == NodeConstraint::ToolCurve ||
-                              c.kind == NodeConstraint::Fixed;
+                              c.kind == NodeConstraint::Fixed || c.kind == NodeConstraint::NearToolCurve ||
+                              c.kind == NodeConstraint::NearPoint;
             if (ring[v] == 0)
               _log.push_back({st, tool ? "face" : "boundary", c.id, m_.point(VertexHandle(int(v))), reason(VertexHandle(int(v)))});
             c = NodeConstraint{};
@@ -109,6 +122,7 @@ public:
       ConstrainedSmootherT<Mesh, ToolKernel, BKernel, Quality> sm(m_, bm_, N_, tk_, bk_, c_, local);
       SmoothingOptions so = _so;
       so.target_min = 1.0;  // optimise every local node, not only those below the usual target
+      so.strict_validity = true;  // see twisted hexes too
       sm.run(so);
       _check = check_result(m_, tk_, _region, _o.acceptable_sj);
     }

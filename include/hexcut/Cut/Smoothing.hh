@@ -11,6 +11,7 @@
 #include <hexcut/Cut/BoundaryModel.hh>
 #include <hexcut/Cut/Nages.hh>
 #include <hexcut/Quality/ScaledJacobian.hh>
+#include <hexcut/Quality/Validity.hh>
 #include <chrono>
 #include <cmath>
 
@@ -23,6 +24,13 @@ struct SmoothingOptions {
   double average_floor = 0.5; ///< hexes above max(this, the region's minimum) may trade minimum for average
   double min_gain = 1e-4;     ///< a sweep that lifts the region's minimum by less than this ...
   double mean_gain = 2e-4;    ///< ... and its mean by less than this ends the smoothing
+  /// A node never ends farther than this (x h) from where the smoothing found it: shape repair
+  /// needs a cell or two at most, and a node carried farther has run away (a hex that gets
+  /// better only by growing without bound, as a sliver next to inverted neighbours can).
+  double max_travel = 2.0;
+  /// Judge hexes also by det J sampled inside them (slower; the validity fallback uses it on
+  /// the few hexes it repairs, where a twisted hex must be seen).
+  bool strict_validity = false;
 };
 
 struct SmoothingResult {
@@ -40,6 +48,11 @@ public:
       : m_(_m), bm_(_bm), N_(_N), tk_(_tk), bk_(_bk), c_(_c), active_(_active) {}
 
   double near_boundary_tol = 0.08;  ///< how far (x h) a NearBoundary node may leave the boundary
+  /// How far (x h) a loosened curve node may leave its curve, and a loosened point node its
+  /// point: within these a feature still counts as matched (the curve and point tolerances of
+  /// an exact cut, 0.1 h and 0.05 h, with a margin for the chord between two nodes).
+  double near_curve_tol = 0.08;
+  double near_point_tol = 0.04;
 
   /// Puts p on node v's entity (and updates the curve parameter hint in `_c`). On a patch the
   /// search starts from the node's current point (a few times cheaper than a cold query);
@@ -67,6 +80,29 @@ public:
         double l = d.norm();
         return l <= tol ? _p : Vec3(q + (tol / l) * d);
       }
+      case NodeConstraint::NearToolCurve: {
+        // on the curve's surface, within a tube around the curve
+        const NagesEdge& E = N_.edges[_c.id];
+        auto onto = [&](const Vec3& x) {
+          return E.kind == NagesKind::il && E.mesh_patch >= 0 ? bk_.closest_on_patch(x, E.mesh_patch).point : tk_.closest(x).point;
+        };
+        const double tol = near_curve_tol * bm_.h;
+        Vec3 q = onto(_p);
+        auto pr = E.curve.project_near(q, _c.s, win);
+        _c.s = pr.s;
+        Vec3 d = q - pr.point;
+        double l = d.norm();
+        return l <= tol ? q : onto(Vec3(pr.point + (tol / l) * d));
+      }
+      case NodeConstraint::NearPoint: {
+        const NagesPoint& P = N_.points[_c.id];
+        auto onto = [&](const Vec3& x) { return P.kind == NagesKind::gp ? tk_.closest(x).point : bk_.closest(x).point; };
+        const double tol = near_point_tol * bm_.h;
+        Vec3 q = onto(_p);
+        Vec3 d = q - P.p;
+        double l = d.norm();
+        return l <= tol ? q : onto(Vec3(P.p + (tol / l) * d));
+      }
       case NodeConstraint::ToolCurve: {
         auto pr = N_.edges[_c.id].curve.project_near(_p, _c.s, win);
         _c.s = pr.s;
@@ -81,9 +117,13 @@ public:
     return _p;
   }
 
-  static double cell_quality(const std::array<Vec3, 8>& _p) {
+  double cell_quality(const std::array<Vec3, 8>& _p) const {
     double q = Quality::evaluate(_p);
-    return q > 1e29 ? -1.0 : q;  // a collapsed edge is worse than any valid hex
+    if (q > 1e29) return -1.0;  // a collapsed edge is worse than any valid hex
+    // strict: also the least normalised det J sampled inside (27 points and one subdivision,
+    // Validity.hh), so a hex folded between the nine points reads as inverted and gets fixed
+    if (strict_ && q > 0) q = std::min(q, hex_validity(_p, 1).min_sampled);
+    return q;
   }
   std::pair<double, double> local(VertexHandle _v) const {
     double mn = 1e300, sum = 0;
@@ -103,6 +143,9 @@ public:
       if (active_[v.idx()] && c_[v.idx()].kind != NodeConstraint::Fixed && !m_.vertex_cells(v).empty()) nodes.push_back(v.idx());
     R.n_active = nodes.size();
     hint_face_.assign(m_.n_vertices(), -1);
+    start_ = m_.points();
+    strict_ = _o.strict_validity;
+    max_travel_sq_ = std::pow(_o.max_travel * bm_.h, 2);
     // the hexes the active nodes touch, and a cache of their quality kept current on every
     // accepted move, so the per-sweep statistics cost no quality evaluations
     cell_q_.assign(m_.n_cells_storage(), 2.0);
@@ -185,7 +228,7 @@ private:
     NodeConstraint c = c_[_v];
     int face = -1;
     Vec3 p = project(_v, _raw, c, &face);
-    if (!p.allFinite()) return false;
+    if (!p.allFinite() || (p - start_[_v]).squaredNorm() > max_travel_sq_) return false;
     Vec3 old = m_.point(vh);
     if ((p - old).squaredNorm() < 1e-24 * bm_.h * bm_.h) return false;
     m_.set_point(vh, p);
@@ -236,7 +279,7 @@ private:
       NodeConstraint c = c_[_v];
       int face = -1;
       Vec3 p = project(_v, x - (a * _len / gn) * g, c, &face);
-      if (!p.allFinite()) continue;
+      if (!p.allFinite() || (p - start_[_v]).squaredNorm() > max_travel_sq_) continue;
       m_.set_point(vh, p);
       auto nw = local(vh);
       if (nw.first >= _cur.first - 1e-12 && energy(vh) < e0 - 1e-12) {
@@ -286,6 +329,9 @@ private:
   }
 
   double floor_ = 1e300;  ///< local minimum above which moves may favour the average
+  std::vector<Vec3> start_;     ///< where each node was when the smoothing started
+  bool strict_ = false;
+  double max_travel_sq_ = 1e300;
   std::vector<int> hint_face_;  ///< per node: the face of its current point on its patch, or -1
   std::vector<double> cell_q_;  ///< per cell: its current quality (region hexes only)
   std::vector<CellHandle> region_;

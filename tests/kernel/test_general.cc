@@ -1,0 +1,240 @@
+// General configurations of the "valid and exact on any geometry" work, each on a small synthetic
+// case of its own: what ResultCheck finds, a tool coplanar with the boundary and lying on grid
+// planes, a box in general orientation (the staircase corners that CornerPillowing fixes), two
+// tools cut one after the other, two tools in one surface, and a void smaller than a hex (the
+// case the cut must refuse). Figures were measured on this code and are asserted exactly where
+// the cut is deterministic.
+#include <doctest/doctest.h>
+
+#include <hexcut/Core/Generators.hh>
+#include <hexcut/hexcut.hh>
+
+#include "../tool_fixtures.hh"
+
+#include <cmath>
+
+using namespace hexcut;
+
+namespace {
+
+hexcut_test::Soup transformed(hexcut_test::Soup _s, const Eigen::Matrix3d& _R, const Vec3& _t) {
+  for (auto& p : _s.v) p = _R * p + _t;
+  return _s;
+}
+hexcut_test::Soup joined(hexcut_test::Soup _a, const hexcut_test::Soup& _b) {
+  const int n = int(_a.v.size());
+  _a.v.insert(_a.v.end(), _b.v.begin(), _b.v.end());
+  for (auto f : _b.f) _a.f.push_back({f[0] + n, f[1] + n, f[2] + n});
+  return _a;
+}
+Eigen::Matrix3d rot_z(double _deg) {
+  return Eigen::AngleAxisd(_deg * M_PI / 180.0, Vec3::UnitZ()).toRotationMatrix();
+}
+
+/// The evaluator's verdict, recomputed independently of the report: no hex with scaled
+/// Jacobian <= 0, none with its centroid in the tool, a closed manifold boundary.
+struct Verdict {
+  std::size_t inverted = 0, inside = 0, open_edges = 0;
+  double min_sj = 1;
+};
+Verdict judge(const HexMesh& _m, const ToolMesh& _tool) {
+  CgalKernel tk(_tool);
+  Verdict v;
+  for (CellHandle c : _m.cells()) {
+    auto p = _m.cell_points(c);
+    double q = ScaledJacobian::evaluate(p);
+    v.min_sj = std::min(v.min_sj, q > 1e29 ? -1.0 : q);
+    v.inverted += !(q > 0) || q > 1e29;
+    Vec3 g = Vec3::Zero();
+    for (auto& x : p) g += x / 8.0;
+    v.inside += tk.inside(g);
+  }
+  for (EdgeHandle e : _m.edges()) {
+    if (!_m.is_boundary(e)) continue;
+    int nb = 0;
+    for (FaceHandle f : _m.edge_faces(e)) nb += _m.is_boundary(f);
+    v.open_edges += nb != 2;
+  }
+  return v;
+}
+
+}  // namespace
+
+TEST_CASE("ResultCheck: finds inverted, flat, inside-the-tool hexes and a non-manifold boundary") {
+  ToolMesh far_tool = hexcut_test::to_mesh(hexcut_test::make_cube(Vec3(5, 5, 5), Vec3(6, 6, 6)));
+  CgalKernel tk(far_tool);
+  {  // a 2x2x2 grid is valid
+    HexMesh m = to_mesh(make_grid(2, 2, 2));
+    ResultCheck r = check_result(m, tk, {CellHandle(0)});
+    CHECK(r.valid());
+  }
+  {  // one node pushed through the opposite face: inverted
+    HexMesh m = to_mesh(make_grid(1, 1, 1));
+    m.set_point(VertexHandle(0), Vec3(1.5, 1.5, 1.5));
+    ResultCheck r = check_result(m, tk, {CellHandle(0)});
+    CHECK(r.inverted.size() == 1);
+    CHECK(!r.valid());
+  }
+  {  // flat: node 4 (above node 0) moved into the bottom plane, so the three edges at node 0
+     // are coplanar (SJ 0 there, not negative)
+    HexMesh m = to_mesh(make_grid(1, 1, 1));
+    m.set_point(VertexHandle(4), Vec3(0.5, 0.5, 0.0));
+    ResultCheck r = check_result(m, tk, {CellHandle(0)});
+    CHECK(r.inverted.size() == 1);
+  }
+  {  // two cubes sharing only an edge: the boundary is not a manifold there
+    MeshData d;
+    d.points = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0), Vec3(0, 1, 0), Vec3(0, 0, 1), Vec3(1, 0, 1), Vec3(1, 1, 1),
+                Vec3(0, 1, 1), Vec3(2, 1, 0), Vec3(2, 2, 0), Vec3(1, 2, 0), Vec3(2, 1, 1), Vec3(2, 2, 1), Vec3(1, 2, 1)};
+    d.hexes = {{0, 1, 2, 3, 4, 5, 6, 7}, {2, 8, 9, 10, 6, 11, 12, 13}};
+    HexMesh m = to_mesh(d);
+    ResultCheck r = check_result(m, tk, {});
+    CHECK(r.inverted.empty());
+    CHECK(r.nonmanifold_edges == 1);
+    CHECK(!r.valid());
+  }
+  {  // a small cube around the centre of one hex of a 3^3 grid
+    HexMesh m = to_mesh(make_grid(3, 3, 3));
+    ToolMesh t = hexcut_test::to_mesh(hexcut_test::make_cube(Vec3(0.45, 0.45, 0.45), Vec3(0.55, 0.55, 0.55)));
+    CgalKernel k(t);
+    ResultCheck r = check_result(m, k, {});
+    REQUIRE(r.inside_tool.size() == 1);
+    CHECK(r.inside_tool[0] == CellHandle(13));  // the middle hex
+  }
+}
+
+TEST_CASE("general: a tool coplanar with the boundary and on grid planes cuts exactly, with no stray lines") {
+  // 8^3 grid of the unit cube; the box spans x in [-0.5, 0.5] (one face on the grid plane
+  // x = 0.5), y in [0, 1] (both faces coplanar with the boundary), z in [0.5, 1.5]: it removes
+  // the quarter x < 0.5, z > 0.5, and every new face lies on grid faces
+  HexMesh m = to_mesh(make_grid(8, 8, 8));
+  ToolMesh tool = hexcut_test::to_mesh(hexcut_test::make_cube(Vec3(-0.5, 0.0, 0.5), Vec3(0.5, 1.0, 1.5)));
+  HexCutter<> cutter;
+  const CutReport& r = cutter.cut(m, tool);
+  CHECK(r.valid);
+  CHECK(r.relaxed.empty());
+  CHECK(m.n_cells() == 8 * 8 * 8 - 4 * 8 * 4);
+  // the new lines: x = 0.5 and z = 0.5 on the faces y = 0 and y = 1 (the tool's y faces are
+  // coplanar, and its edges along the mesh's own edges inside the removed quarter are no lines)
+  CHECK(r.nages_il == 4);
+  CHECK(r.nages_ge == 1);  // the edge x = 0.5, z = 0.5 across the cube
+  Verdict v = judge(m, tool);
+  CHECK(v.inverted == 0);
+  CHECK(v.inside == 0);
+  CHECK(v.open_edges == 0);
+  CHECK(v.min_sj > 0.8);
+  // nothing is left of the removed quarter, and the new faces lie on the grid planes
+  std::size_t left = 0, on_planes = 0;
+  for (VertexHandle n : m.vertices()) {
+    const Vec3& p = m.point(n);
+    left += p.x() < 0.5 - 1e-9 && p.z() > 0.5 + 1e-9;
+    on_planes += m.is_boundary(n) && ((std::abs(p.x() - 0.5) < 1e-12 && p.z() >= 0.5) || (std::abs(p.z() - 0.5) < 1e-12 && p.x() <= 0.5));
+  }
+  CHECK(left == 0);
+  CHECK(on_planes == 2 * 9 * 5 - 9);  // the grid nodes of the two new faces, their common line once
+}
+
+TEST_CASE("general: a box pocket in general orientation is valid; its staircase corners are pillowed") {
+  // plate 16x16x6 of [0,1]^2 x [0,0.4]; a box pocket rotated 23 degrees about z, 0.21 deep
+  MeshData grid = make_grid(16, 16, 6, Vec3(0, 0, 0), Vec3(1, 1, 0.4));
+  auto box = hexcut_test::make_cube(Vec3(-0.22, -0.16, -0.21), Vec3(0.22, 0.16, 0.3));
+  ToolMesh tool = hexcut_test::to_mesh(transformed(box, rot_z(23), Vec3(0.51, 0.49, 0.4)));
+  auto run = [&](bool _corners, CutReport& _r, Verdict& _v) {
+    HexMesh m = to_mesh(grid);
+    CutOptions o;
+    o.pillow_corners = _corners;
+    o.throw_if_invalid = false;
+    HexCutter<> cutter(DefaultWeights{}, o);
+    _r = cutter.cut(m, tool);
+    _v = judge(m, tool);
+  };
+  CutReport with, without;
+  Verdict vw, vo;
+  run(true, with, vw);
+  run(false, without, vo);
+  // the staircase of a rotated edge has quads with three nodes on the curve; they are found
+  std::size_t shrink = 0;
+  for (const auto& st : with.stages)
+    if (st.name == "pillow_corners")
+      for (auto& [k, x] : st.counts) if (k == "shrink_hexes") shrink = std::size_t(x);
+  CHECK(shrink > 0);
+  REQUIRE(with.valid);
+  CHECK(vw.inverted == 0);
+  CHECK(vw.inside == 0);
+  CHECK(vw.open_edges == 0);
+  CHECK(vw.min_sj > 0.05);
+  // the curves and points stay matched: nothing was given up beyond loosening
+  for (const auto& e : with.relaxed) CHECK((e.step == "widen" || e.step == "loosen"));
+  // without the corner pillows the same cut has to give more up, or fails
+  const bool worse = !without.valid || without.relaxed.size() > with.relaxed.size() || vo.min_sj < vw.min_sj;
+  CHECK(worse);
+  MESSAGE("rotated pocket: " << with.n_hex_out << " hexes, SJ min " << vw.min_sj << ", relaxed " << with.relaxed.size()
+                             << "; without corner pillows: valid " << without.valid << ", relaxed " << without.relaxed.size()
+                             << ", SJ min " << vo.min_sj);
+}
+
+TEST_CASE("general: two holes, one after the other, 2 h apart, and two tools in one surface") {
+  MeshData grid = make_grid(16, 16, 4, Vec3(0, 0, 0), Vec3(1, 1, 0.25));
+  const double h = 1.0 / 16;
+  auto cyl = [&](double x, double y) {
+    auto s = hexcut_test::make_prism(48, 0.13, 0.6);
+    for (auto& p : s.v) p += Vec3(x, y, -0.2);
+    return s;
+  };
+  // walls of the two holes 2 h apart: centres 0.26 + 2h apart
+  const double x1 = 0.33, x2 = x1 + 0.26 + 2 * h;
+  {
+    HexMesh m = to_mesh(grid);
+    ToolMesh t1 = hexcut_test::to_mesh(cyl(x1, 0.5)), t2 = hexcut_test::to_mesh(cyl(x2, 0.5));
+    HexCutter<> c1;
+    CHECK(c1.cut(m, t1).valid);
+    m.update_topology();
+    HexCutter<> c2;
+    CHECK(c2.cut(m, t2).valid);
+    Verdict v1 = judge(m, t1), v2 = judge(m, t2);
+    CHECK(v1.inverted == 0);
+    CHECK(v1.inside + v2.inside == 0);
+    CHECK(v1.open_edges == 0);
+  }
+  {
+    HexMesh m = to_mesh(grid);
+    ToolMesh both = hexcut_test::to_mesh(joined(cyl(x1, 0.5), cyl(x2, 0.5)));
+    HexCutter<> c;
+    const CutReport& r = c.cut(m, both);
+    CHECK(r.valid);
+    CHECK(r.nages_il == 4);  // two circles on the top face, two on the bottom
+    Verdict v = judge(m, both);
+    CHECK(v.inverted == 0);
+    CHECK(v.inside == 0);
+    CHECK(v.open_edges == 0);
+  }
+}
+
+TEST_CASE("general: a void between the nodes of one hex is refused, not ignored") {
+  HexMesh m = to_mesh(make_grid(3, 3, 3));
+  ToolMesh t = hexcut_test::to_mesh(hexcut_test::make_cube(Vec3(0.45, 0.45, 0.45), Vec3(0.55, 0.55, 0.55)));
+  {
+    HexCutter<> c;
+    CHECK_THROWS_AS(c.cut(m, t), InvalidCutError);
+  }
+  CutOptions o;
+  o.throw_if_invalid = false;
+  HexCutter<> c(DefaultWeights{}, o);
+  const CutReport& r = c.cut(m, t);
+  CHECK(!r.valid);
+  CHECK(r.check.inside_tool == 1);
+  REQUIRE(r.invalid_cells.size() == 1);
+  CHECK(r.invalid_cells[0] == 13);
+  CHECK(r.invalid_reason.find("inside the tool") != std::string::npos);
+}
+
+TEST_CASE("general: cut() checks the tool") {
+  HexMesh m = to_mesh(make_grid(4, 4, 4));
+  auto open = hexcut_test::make_cube(Vec3(0.6, 0.6, 0.6), Vec3(1.5, 1.5, 1.5));
+  open.f.pop_back();  // one triangle missing: an open surface
+  HexCutter<> c;
+  CHECK_THROWS_AS(c.cut(m, hexcut_test::to_mesh(open)), ToolError);
+  auto inward = hexcut_test::make_cube(Vec3(0.6, 0.6, 0.6), Vec3(1.5, 1.5, 1.5));
+  for (auto& f : inward.f) std::swap(f[1], f[2]);
+  CHECK_THROWS_AS(c.cut(m, hexcut_test::to_mesh(inward)), ToolError);
+}
