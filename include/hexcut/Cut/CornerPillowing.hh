@@ -29,56 +29,17 @@ struct CornerPillowResult {
 /// `_c`, `_active`: per vertex constraint and "may move" flag; both are extended for the new
 /// nodes and remapped by the compaction. `_project(constraint, p)` puts a point on what its
 /// constraint binds it to. `_patch_at(p)`: the tool patch nearest to p.
+namespace detail {
+/// Pillows the shrink set `_S` (see the file comment); compacts the mesh and remaps `_c` and
+/// `_active`. Returns the vertex map of the compaction.
 template <class Mesh, class Project, class PatchAt>
-CornerPillowResult pillow_curve_corners(Mesh& _m, const Nages& _N, std::vector<NodeConstraint>& _c,
-                                        std::vector<unsigned char>& _active, Project&& _project, PatchAt&& _patch_at,
-                                        double _shrink = 0.3) {
-  CornerPillowResult R;
+std::vector<int> pillow_shrink_set(Mesh& _m, const std::vector<CellHandle>& S, std::vector<NodeConstraint>& _c,
+                                   std::vector<unsigned char>& _active, Project&& _project, PatchAt&& _patch_at,
+                                   double _shrink, CornerPillowResult& R) {
   constexpr auto LF = Mesh::hex_faces();
   const std::size_t nv0 = _m.n_vertices();
-  // the curves a node lies on: its own, or every curve ending at its NAGES point
-  std::vector<std::vector<int>> point_curves(_N.points.size());
-  for (std::size_t e = 0; e < _N.edges.size(); ++e)
-    for (int p : {_N.edges[e].p0, _N.edges[e].p1})
-      if (p >= 0 && std::size_t(p) < point_curves.size()) point_curves[p].push_back(int(e));
-  auto curves_of = [&](VertexHandle v, std::vector<int>& out) {
-    const auto& k = _c[v.idx()];
-    if (k.kind == NodeConstraint::ToolCurve) out.push_back(k.id);
-    else if (k.kind == NodeConstraint::Fixed && k.id >= 0 && std::size_t(k.id) < point_curves.size())
-      out.insert(out.end(), point_curves[k.id].begin(), point_curves[k.id].end());
-  };
-  // ---- the shrink set: cells of boundary quads with three nodes on one curve ----
   std::vector<unsigned char> in_s(_m.n_cells_storage(), 0);
-  std::vector<CellHandle> S;
-  for (FaceHandle f : _m.boundary_faces()) {
-    std::vector<int> cs;
-    for (VertexHandle v : _m.face_vertices(f)) {
-      std::vector<int> mine;
-      curves_of(v, mine);
-      std::sort(mine.begin(), mine.end());
-      mine.erase(std::unique(mine.begin(), mine.end()), mine.end());
-      cs.insert(cs.end(), mine.begin(), mine.end());
-    }
-    std::sort(cs.begin(), cs.end());
-    bool three = false;
-    for (std::size_t i = 0; i + 2 < cs.size(); ++i) three = three || (cs[i] == cs[i + 2]);
-    if (!three) continue;
-    CellHandle c = _m.face_cells(f)[0];
-    if (in_s[c.idx()]) continue;
-    int nb = 0;
-    bool awkward = false;
-    for (FaceHandle g : _m.cell_faces(c)) nb += _m.is_boundary(g);
-    for (VertexHandle v : _m.cell_vertices(c)) {
-      const auto k = _c[v.idx()].kind;
-      awkward = awkward || k == NodeConstraint::MeshCurve || k == NodeConstraint::NearBoundary ||
-                (k == NodeConstraint::Fixed && _c[v.idx()].id < 0);
-    }
-    if (nb != 1 || awkward) { ++R.n_skipped; continue; }
-    in_s[c.idx()] = 1;
-    S.push_back(c);
-  }
-  if (S.empty()) return R;
-  R.n_shrink = S.size();
+  for (CellHandle c : S) in_s[c.idx()] = 1;
 
   // ---- which nodes get a twin: those on a face between S and a cell outside it. Where S
   // cells meet at a node only through an edge or the node itself, each face-connected group of
@@ -222,6 +183,89 @@ CornerPillowResult pillow_curve_corners(Mesh& _m, const Nages& _N, std::vector<N
     if (R.vmap[v] >= 0) { c[R.vmap[v]] = _c[v]; a[R.vmap[v]] = _active[v]; }
   _c.swap(c);
   _active.swap(a);
+  return R.vmap;
+}
+}  // namespace detail
+
+template <class Mesh, class Project, class PatchAt>
+CornerPillowResult pillow_curve_corners(Mesh& _m, const Nages& _N, std::vector<NodeConstraint>& _c,
+                                        std::vector<unsigned char>& _active, Project&& _project, PatchAt&& _patch_at,
+                                        double _shrink = 0.3) {
+  CornerPillowResult R;
+  constexpr auto LF = Mesh::hex_faces();
+  const std::size_t nv0 = _m.n_vertices();
+  // the curves a node lies on: its own, or every curve ending at its NAGES point
+  std::vector<std::vector<int>> point_curves(_N.points.size());
+  for (std::size_t e = 0; e < _N.edges.size(); ++e)
+    for (int p : {_N.edges[e].p0, _N.edges[e].p1})
+      if (p >= 0 && std::size_t(p) < point_curves.size()) point_curves[p].push_back(int(e));
+  auto curves_of = [&](VertexHandle v, std::vector<int>& out) {
+    const auto& k = _c[v.idx()];
+    if (k.kind == NodeConstraint::ToolCurve) out.push_back(k.id);
+    else if (k.kind == NodeConstraint::Fixed && k.id >= 0 && std::size_t(k.id) < point_curves.size())
+      out.insert(out.end(), point_curves[k.id].begin(), point_curves[k.id].end());
+  };
+  // ---- the shrink set: cells of boundary quads with three nodes on one curve ----
+  std::vector<unsigned char> in_s(_m.n_cells_storage(), 0);
+  std::vector<CellHandle> S;
+  std::vector<int> S_patch;  // the surface of each S cell's boundary quad
+  for (FaceHandle f : _m.boundary_faces()) {
+    std::vector<int> cs;
+    for (VertexHandle v : _m.face_vertices(f)) {
+      std::vector<int> mine;
+      curves_of(v, mine);
+      std::sort(mine.begin(), mine.end());
+      mine.erase(std::unique(mine.begin(), mine.end()), mine.end());
+      cs.insert(cs.end(), mine.begin(), mine.end());
+    }
+    std::sort(cs.begin(), cs.end());
+    bool three = false;
+    for (std::size_t i = 0; i + 2 < cs.size(); ++i) three = three || (cs[i] == cs[i + 2]);
+    if (!three) continue;
+    CellHandle c = _m.face_cells(f)[0];
+    if (in_s[c.idx()]) continue;
+    int nb = 0;
+    bool awkward = false;
+    for (FaceHandle g : _m.cell_faces(c)) nb += _m.is_boundary(g);
+    for (VertexHandle v : _m.cell_vertices(c)) {
+      const auto k = _c[v.idx()].kind;
+      awkward = awkward || k == NodeConstraint::MeshCurve || k == NodeConstraint::NearBoundary ||
+                (k == NodeConstraint::Fixed && _c[v.idx()].id < 0);
+    }
+    if (nb != 1 || awkward) { ++R.n_skipped; continue; }
+    in_s[c.idx()] = 1;
+    S.push_back(c);
+    // its boundary quad's surface: an input boundary patch of its nodes, else the nearest tool patch
+    int surf = -1;
+    Vec3 fc = Vec3::Zero();
+    for (VertexHandle v : _m.face_vertices(f)) {
+      fc += _m.point(v) / 4.0;
+      if (_c[v.idx()].kind == NodeConstraint::MeshPatch) surf = -2 - _c[v.idx()].id;
+    }
+    S_patch.push_back(surf != -1 ? surf : _patch_at(fc));
+  }
+  if (S.empty()) return R;
+  R.n_shrink = S.size();
+  // One shrink set per surface: S cells on two sides of a curve that share a face would share
+  // the twins of that face's nodes, and a twin on both surfaces can only sit on the curve,
+  // where its original already is. Pillowed apart, the face between them gets a hex of its own.
+  auto group = _m.template add_cell_property<int>("hexcut:corner_group", -1);
+  for (std::size_t i = 0; i < S.size(); ++i) _m.property(group)[S[i].idx()] = S_patch[i];
+  std::vector<int> surfaces(S_patch);
+  std::sort(surfaces.begin(), surfaces.end());
+  surfaces.erase(std::unique(surfaces.begin(), surfaces.end()), surfaces.end());
+  std::vector<int> vmap_all(nv0);
+  for (std::size_t v = 0; v < nv0; ++v) vmap_all[v] = int(v);
+  for (int sf : surfaces) {
+    std::vector<CellHandle> part;
+    for (CellHandle c : _m.cells()) if (_m.property(group)[c.idx()] == sf) part.push_back(c);
+    if (part.empty()) continue;
+    for (CellHandle c : part) _m.property(group)[c.idx()] = -1;  // the new cells inherit the mark
+    auto vm = detail::pillow_shrink_set(_m, part, _c, _active, _project, _patch_at, _shrink, R);
+    for (int& v : vmap_all) if (v >= 0) v = vm[v];
+  }
+  _m.remove_property(group);
+  R.vmap = vmap_all;
   return R;
 }
 
