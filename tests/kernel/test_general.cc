@@ -114,9 +114,11 @@ TEST_CASE("general: a tool coplanar with the boundary and on grid planes cuts ex
   CHECK(r.valid);
   CHECK(r.relaxed.empty());
   CHECK(m.n_cells() == 8 * 8 * 8 - 4 * 8 * 4);
-  // the new lines: x = 0.5 and z = 0.5 on the faces y = 0 and y = 1 (the tool's y faces are
-  // coplanar, and its edges along the mesh's own edges inside the removed quarter are no lines)
-  CHECK(r.nages_il == 4);
+  // the new lines: on the faces y = 0 and y = 1, x = 0.5 and z = 0.5, each split where the tool
+  // face changes (4); x = 0.5 on the top face and z = 0.5 on the face x = 0 (2). The tool's y
+  // faces are coplanar, and its edges along the mesh's own edges inside the removed quarter
+  // make no lines.
+  CHECK(r.nages_il == 6);
   CHECK(r.nages_ge == 1);  // the edge x = 0.5, z = 0.5 across the cube
   Verdict v = judge(m, tool);
   CHECK(v.inverted == 0);
@@ -237,4 +239,18 @@ TEST_CASE("general: cut() checks the tool") {
   auto inward = hexcut_test::make_cube(Vec3(0.6, 0.6, 0.6), Vec3(1.5, 1.5, 1.5));
   for (auto& f : inward.f) std::swap(f[1], f[2]);
   CHECK_THROWS_AS(c.cut(m, hexcut_test::to_mesh(inward)), ToolError);
+}
+
+TEST_CASE("general: inverted input hexes are reported") {
+  // mirror hex 0 by swapping its bottom and top quads
+  MeshData d = make_grid(3, 3, 3);
+  std::array<int, 8> h = d.hexes[0];
+  d.hexes[0] = {h[4], h[5], h[6], h[7], h[0], h[1], h[2], h[3]};
+  HexMesh bad = to_mesh(d);
+  ToolMesh far_tool = hexcut_test::to_mesh(hexcut_test::make_cube(Vec3(5, 5, 5), Vec3(6, 6, 6)));
+  HexCutter<> c;
+  const CutReport& r = c.cut(bad, far_tool);
+  CHECK(r.unchanged);
+  CHECK(r.quality_in.inverted == 1);
+  CHECK(r.notice.find("1 input hexes are inverted") != std::string::npos);
 }

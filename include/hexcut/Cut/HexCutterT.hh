@@ -285,8 +285,10 @@ const CutReport& HexCutterT<Mesh, Traits>::cut(Mesh& _m, const ToolMesh& _tool) 
       report_.invalid_reason += " (the tool lies between the nodes of these hexes: refine the mesh there)";
       report_.notice = "the tool lies inside hexes without reaching their nodes";
     } else {
+      const std::string before = report_.notice;  // e.g. inverted input hexes
       report_.notice = nages_.empty() ? "the tool misses the mesh; the mesh is unchanged"
                                       : "the tool only touches the mesh; the mesh is unchanged";
+      if (!before.empty()) report_.notice += "; " + before;
     }
     finish();
     if (!report_.valid && opt_.throw_if_invalid) throw InvalidCutError(report_.invalid_reason);
