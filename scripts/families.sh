@@ -14,12 +14,14 @@ source scripts/common.sh
 sh "$EVAL/setup.sh" >/dev/null
 CASES=${HEXCUT_BUILD_DIR}/families/s$SEED
 OUT=${3:-${HEXCUT_BUILD_DIR}/families/s$SEED.out}
+mkdir -p "$(dirname "$CASES")"
 if [ ! -f "$CASES/.count_$COUNT" ]; then
   rm -rf "$CASES"
   /usr/bin/python3 "$EVAL/gen_family.py" "$CASES" --seed "$SEED" --count "$COUNT" > "$CASES.gen.log"
   touch "$CASES/.count_$COUNT"
 fi
 case $HEXCUT_BUILD_DIR in /*) bin=$HEXCUT_BUILD_DIR ;; *) bin=$PWD/$HEXCUT_BUILD_DIR ;; esac
+rm -rf "$OUT"
 rc=0
 HEXCUT=${HEXCUT:-$bin/examples/hexcut} "$EVAL/run_cases.sh" "$CASES" "$OUT" | tee "$OUT.log" || rc=$?
 /usr/bin/python3 scripts/family_table.py "$OUT.log" "$OUT"
