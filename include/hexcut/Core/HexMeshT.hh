@@ -140,6 +140,12 @@ public:
     for (int i = 0; i < 8; ++i) p[i] = points_[cells_[_ch.idx()][i].idx()];
     return p;
   }
+  /// The mean of the cell's eight nodes.
+  Point cell_centroid(CellHandle _ch) const {
+    Point g = Point::Zero();
+    for (VertexHandle v : cells_[_ch.idx()]) g += points_[v.idx()] / 8.0;
+    return g;
+  }
 
   // --- ranges -------------------------------------------------------------------------------
   auto vertices() const { return EntityRange<VertexHandle, NoSkip>(int(points_.size()), NoSkip{}); }

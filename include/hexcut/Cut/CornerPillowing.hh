@@ -95,8 +95,7 @@ std::vector<int> pillow_shrink_set(Mesh& _m, const std::vector<CellHandle>& S, s
   std::vector<Vec3> face_toward(twins.size(), Vec3::Zero());
   std::vector<int> n_face(twins.size(), 0);
   for (CellHandle s : S) {
-    Vec3 g = Vec3::Zero();
-    for (const auto& x : _m.cell_points(s)) g += x / 8.0;
+    const Vec3 g = _m.cell_centroid(s);
     for (int k = 0; k < 8; ++k)
       if (int t = twin_of(s, k); t >= 0) { twins[t].toward += g; ++twins[t].n; }
     for (FaceHandle f : _m.cell_faces(s)) {

@@ -235,9 +235,7 @@ const CutReport& HexCutterT<Mesh, Traits>::cut(Mesh& _m, const ToolMesh& _tool) 
     for (std::size_t i = 0; i < k; ++i) {
       report_.worst_cells.push_back(idx[i]);
       report_.worst_values.push_back(vals[idx[i]]);
-      Vec3 g(0, 0, 0);
-      for (auto& p : _m.cell_points(live[idx[i]])) g += p / 8.0;
-      report_.worst_centres.push_back(g);
+      report_.worst_centres.push_back(_m.cell_centroid(live[idx[i]]));
     }
     report_.seconds_total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_all).count();
     return std::cref(report_);
@@ -424,6 +422,21 @@ const CutReport& HexCutterT<Mesh, Traits>::cut(Mesh& _m, const ToolMesh& _tool) 
     st.quality = cells_quality(_m, region);
   });
 
+  // a hex's nodes with their constraints and positions, for the debug lines below
+  auto debug_nodes = [&](CellHandle _c) {
+    static const char* kinds[] = {"free", "fixed", "tool_patch", "tool_curve", "mesh_patch", "mesh_curve", "near_boundary",
+                                  "near_tool_curve", "near_point"};
+    std::string line;
+    for (VertexHandle v : _m.cell_vertices(_c)) {
+      const auto& k = P.constraint[v.idx()];
+      char b[160];
+      std::snprintf(b, sizeof b, " [%d %s %d (%.4g %.4g %.4g)]", v.idx(), kinds[k.kind], k.id, _m.point(v).x(), _m.point(v).y(),
+                    _m.point(v).z());
+      line += b;
+    }
+    return line;
+  };
+
   // ---- stage 4b: pillow the hexes left with three nodes on one curve ----
   if (opt_.pillow_corners)
     timed("pillow_corners", [&](StageReport& st) {
@@ -454,13 +467,7 @@ const CutReport& HexCutterT<Mesh, Traits>::cut(Mesh& _m, const ToolMesh& _tool) 
             if (q < 0.05) {
               std::string line = "corner pillow hex " + std::to_string(c.idx()) + " sj " + std::to_string(q) +
                                  (c.idx() >= int(_m.n_cells_storage() - r.n_shrink) ? " (shrunk S hex)" : " (layer)");
-              for (VertexHandle v : _m.cell_vertices(c)) {
-                char b[128];
-                std::snprintf(b, sizeof b, " [%d k%d %d (%.4g %.4g %.4g)]", v.idx(), int(P.constraint[v.idx()].kind),
-                              P.constraint[v.idx()].id, _m.point(v).x(), _m.point(v).y(), _m.point(v).z());
-                line += b;
-              }
-              opt_.on_debug(line);
+              opt_.on_debug(line + debug_nodes(c));
             }
           }
       }
@@ -482,18 +489,9 @@ const CutReport& HexCutterT<Mesh, Traits>::cut(Mesh& _m, const ToolMesh& _tool) 
     ResultCheck chk = check_result(_m, *tk, region, opt_.relax.acceptable_sj);
     st.counts = {{"bad_before", double(chk.bad_cells().size())}, {"poor_before", double(chk.poor.size())}};
     if (opt_.on_debug) {
-      static const char* kinds[] = {"free", "fixed", "tool_patch", "tool_curve", "mesh_patch", "mesh_curve", "near_boundary", "near_tool_curve", "near_point"};
-      for (CellHandle c : chk.bad_cells()) {
-        std::string line = "bad hex " + std::to_string(c.idx()) + " sj " + std::to_string(Quality::evaluate(_m.cell_points(c))) + ":";
-        for (VertexHandle v : _m.cell_vertices(c)) {
-          const auto& k = P.constraint[v.idx()];
-          char b[160];
-          std::snprintf(b, sizeof b, " [%d %s %d (%.4g %.4g %.4g)]", v.idx(), kinds[k.kind], k.id, _m.point(v).x(), _m.point(v).y(),
-                        _m.point(v).z());
-          line += b;
-        }
-        opt_.on_debug(line);
-      }
+      for (CellHandle c : chk.bad_cells())
+        opt_.on_debug("bad hex " + std::to_string(c.idx()) + " sj " + std::to_string(Quality::evaluate(_m.cell_points(c))) + ":" +
+                      debug_nodes(c));
     }
     if (!chk.inverted.empty() || !chk.twisted.empty() || !chk.poor.empty()) {
       RelaxationT<Mesh, Kernel, Kernel, Quality> rx(_m, bm, nages_, *tk, *bk, P.constraint, P.active);

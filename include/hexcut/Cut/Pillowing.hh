@@ -7,6 +7,7 @@
 /// new boundary (no doublets) and every new boundary node has an inner node free to move.
 /// Rim twins stay on the input boundary (their patch or sharp curve).
 #include <hexcut/Cut/CellDeletion.hh>
+#include <hexcut/Cut/EdgeRings.hh>
 #include <hexcut/Cut/Matching.hh>
 #include <chrono>
 
@@ -64,17 +65,7 @@ PillowResult pillow(Mesh& _m, const BoundaryModelT<Mesh>& _bm, const BKernel& _b
   // the active region: nodes within _rings edges of Q (computed on the input topology)
   R.active.assign(nv0, 0);
   {
-    std::vector<int> ring(nv0, -1), front;
-    for (VertexHandle v : _Q.nodes) { ring[v.idx()] = 0; front.push_back(v.idx()); }
-    for (int r = 1; r <= _rings; ++r) {
-      std::vector<int> next;
-      for (int v : front)
-        for (EdgeHandle e : _m.vertex_edges(VertexHandle(v))) {
-          int o = _m.edge_other(e, VertexHandle(v)).idx();
-          if (ring[o] < 0) { ring[o] = r; next.push_back(o); }
-        }
-      front.swap(next);
-    }
+    const std::vector<int> ring = edge_rings(_m, _Q.nodes, _rings);
     for (std::size_t v = 0; v < nv0; ++v) R.active[v] = ring[v] >= 0;
   }
   if (!do_pillow) {

@@ -15,6 +15,7 @@
 /// valid one). Every relaxed entity is listed with its kind, id, position and reason, so a user
 /// sees exactly where the result is not exact. Mesh corners never move.
 #include <hexcut/Cut/CutReport.hh>
+#include <hexcut/Cut/EdgeRings.hh>
 #include <hexcut/Cut/ResultCheck.hh>
 #include <hexcut/Cut/Smoothing.hh>
 #include <string>
@@ -44,9 +45,10 @@ public:
                   const SmoothingOptions& _so, std::vector<RelaxedEntity>& _log) {
     static const char* steps[] = {"widen", "loosen", "unmatch_curve", "unmatch_face"};
     for (const char* step : steps) {
+      const std::string st(step);
       std::vector<CellHandle> bad(_check.inverted);
       bad.insert(bad.end(), _check.twisted.begin(), _check.twisted.end());
-      const bool widen = std::string(step) == "widen";
+      const bool widen = st == "widen";
       if (widen) bad.insert(bad.end(), _check.poor.begin(), _check.poor.end());
       if (bad.empty() || !_o.enabled) break;
       // per cell: 0 fine, 1 inverted, 2 twisted, 3 poor (the reason logged for its nodes)
@@ -62,19 +64,9 @@ public:
         return std::string(why[r]);
       };
       // the nodes of the bad hexes, then rings around them
-      std::vector<int> ring(m_.n_vertices(), -1), front;
-      for (CellHandle c : bad)
-        for (VertexHandle v : m_.cell_vertices(c))
-          if (ring[v.idx()] < 0) { ring[v.idx()] = 0; front.push_back(v.idx()); }
-      for (int r = 1; r <= _o.widen_rings; ++r) {
-        std::vector<int> next;
-        for (int v : front)
-          for (EdgeHandle e : m_.vertex_edges(VertexHandle(v))) {
-            int o = m_.edge_other(e, VertexHandle(v)).idx();
-            if (ring[o] < 0) { ring[o] = r; next.push_back(o); }
-          }
-        front.swap(next);
-      }
+      std::vector<VertexHandle> seeds;
+      for (CellHandle c : bad) seeds.insert(seeds.end(), m_.cell_vertices(c).begin(), m_.cell_vertices(c).end());
+      const std::vector<int> ring = edge_rings(m_, seeds, _o.widen_rings);
       std::vector<unsigned char> local(m_.n_vertices(), 0);
       for (std::size_t v = 0; v < ring.size(); ++v) {
         if (ring[v] < 0) continue;
@@ -83,7 +75,6 @@ public:
         NodeConstraint& c = c_[v];
         const bool corner = c.kind == NodeConstraint::Fixed && c.id < 0;
         if (corner) continue;
-        const std::string st(step);
         if (st == "loosen" && ring[v] <= 1) {
           if ((c.kind == NodeConstraint::Fixed && c.id >= 0) || c.kind == NodeConstraint::ToolCurve) {
             if (ring[v] == 0)
@@ -111,7 +102,7 @@ public:
         }
       }
       if (widen)
-        _log.push_back({step, "region", -1, centroid(bad[0]), std::to_string(bad.size()) + " bad hexes"});
+        _log.push_back({st, "region", -1, m_.cell_centroid(bad[0]), std::to_string(bad.size()) + " bad hexes"});
       // smooth the local nodes only; add their hexes to the region whose twist is checked
       std::vector<unsigned char> seen(m_.n_cells_storage(), 0);
       for (CellHandle c : _region) if (c.idx() < int(seen.size())) seen[c.idx()] = 1;
@@ -130,11 +121,6 @@ public:
   }
 
 private:
-  Vec3 centroid(CellHandle _c) const {
-    Vec3 g = Vec3::Zero();
-    for (const auto& p : m_.cell_points(_c)) g += p / 8.0;
-    return g;
-  }
   Mesh& m_;
   const BoundaryModelT<Mesh>& bm_;
   const Nages& N_;

@@ -46,11 +46,14 @@ struct ResultCheck {
 /// stiffness matrix would be singular there), so it is as unusable as an inverted one.
 constexpr double flat_sj = 1e-6;
 
+/// True when a scaled Jacobian says the hex is unusable: NaN, flat or inverted, or Verdict's
+/// sentinel for a zero-length edge.
+inline bool sj_unusable(double _q) { return !(_q > flat_sj) || _q > 1e29; }
+
 /// True when a hex is unusable at Verdict's nine points (inverted, flat or with a collapsed edge).
 template <class Quality = ScaledJacobian>
 bool hex_inverted(const std::array<Vec3, 8>& _p) {
-  double q = Quality::evaluate(_p);
-  return !(q > flat_sj) || q > 1e29;  // NaN, flat or inverted, or Verdict's sentinel for a zero-length edge
+  return sj_unusable(Quality::evaluate(_p));
 }
 
 /// Checks the mesh. `_twist_cells`: the hexes to prove untwisted (the changed region; the
@@ -68,7 +71,7 @@ ResultCheck check_result(const Mesh& _m, const Kernel& _tk, const std::vector<Ce
   parallel_for(live.size(), [&](std::size_t i) {
     auto p = _m.cell_points(live[i]);
     const double q = ScaledJacobian::evaluate(p);
-    if (!(q > flat_sj) || q > 1e29) flag[i] |= 1;
+    if (sj_unusable(q)) flag[i] |= 1;
     else if (q < _acceptable) flag[i] |= 4;
     Vec3 bl = p[0], bh = p[0], g = Vec3::Zero();
     for (const auto& x : p) { bl = bl.cwiseMin(x); bh = bh.cwiseMax(x); g += x / 8.0; }
@@ -126,8 +129,7 @@ ResultCheck check_result(const Mesh& _m, const Kernel& _tk, const std::vector<Ce
 template <class Mesh>
 std::string describe(const ResultCheck& _r, const Mesh& _m) {
   auto at = [&](CellHandle c) {
-    Vec3 g = Vec3::Zero();
-    for (const auto& p : _m.cell_points(c)) g += p / 8.0;
+    const Vec3 g = _m.cell_centroid(c);
     char b[96];
     std::snprintf(b, sizeof b, " (first at %.6g %.6g %.6g)", g.x(), g.y(), g.z());
     return std::string(b);
