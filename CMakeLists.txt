@@ -1,6 +1,12 @@
 cmake_minimum_required(VERSION 3.16)
 project(HexCut VERSION 0.1.0 LANGUAGES CXX)
 
+# include/hexcut/Version.hh is what programs print: it must say the project's version
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/include/hexcut/Version.hh _hexcut_vline REGEX "HEXCUT_VERSION_STRING")
+if(NOT _hexcut_vline MATCHES "\"${PROJECT_VERSION}\"")
+  message(FATAL_ERROR "include/hexcut/Version.hh (${_hexcut_vline}) differs from project version ${PROJECT_VERSION}")
+endif()
+
 # Tests, examples and benchmarks default to ON only when hexcut is the top-level project.
 set(_hexcut_top OFF)
 if(CMAKE_CURRENT_SOURCE_DIR STREQUAL CMAKE_SOURCE_DIR)

@@ -1,11 +1,10 @@
-// hexcut INPUT TOOL [TOOL2 ...] [-t TOOL]... -o OUTPUT [--report R.json] [--nages N.vtk]
-//        [--lambda L] [--a A] [--pillow auto|always|never] [--binary] [--keep-invalid] [--quiet]
+// hexcut INPUT TOOL [TOOL2 ...] [-t TOOL]... -o OUTPUT [options]   (hexcut --help lists them)
 //
 // Cuts an all-hex mesh (.vtk legacy or .msh) by closed triangulated tools (.stl .off .obj .ply),
 // one after the other: the output is mesh minus tools, whose new boundary matches the tools'
 // corners, edges and faces.
-// Exit codes: 0 a valid mesh was written; 2 bad input or usage (one line on stderr, no output
-// file); 3 no valid mesh could be reached (one line naming where; no output file unless
+// Exit codes: 0 a valid mesh was written; 2 bad input, usage or paths, or a failed write (one
+// line on stderr, no file replaced); 3 no valid mesh could be reached (one line naming where; no output file unless
 // --keep-invalid, which writes it with the bad hexes flagged in the cell array hexcut_invalid).
 #include <hexcut/Cut/WriteNages.hh>
 #include <hexcut/IO/WriteVTK.hh>
@@ -15,6 +14,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 
@@ -28,10 +28,43 @@ struct Args {
   hexcut::PillowMode pillow = hexcut::PillowMode::Auto;
   bool binary = false, quiet = false;
   int sweeps = -1;
+  double delete_depth = -1;
 };
 
+const char* const help_text =
+    "usage: hexcut INPUT TOOL [TOOL2 ...] [-t TOOL]... -o OUTPUT [options]\n"
+    "\n"
+    "Cuts the all-hex mesh INPUT by the closed tool surfaces, one after the other: OUTPUT is the\n"
+    "mesh minus the tools, its new boundary on the tools' corners, edges and faces.\n"
+    "\n"
+    "Files:\n"
+    "  INPUT, -o OUTPUT     hex mesh: .vtk (legacy, ASCII or binary) or .msh (2.2 or 4.1)\n"
+    "  TOOL, -t TOOL        closed, outward, not self-intersecting triangle surface:\n"
+    "                       .stl (ASCII or binary), .off, .obj or .ply; repeatable\n"
+    "  --report R.json      the cut report: stage times and counts, quality, what was relaxed\n"
+    "  --nages N.vtk        the new geometry entities (points, curves, faces) as VTK polydata;\n"
+    "                       one tool only; without -o the run stops after them\n"
+    "Options:\n"
+    "  --lambda L           A* weight on the distance to the curve (default 3)\n"
+    "  --a A                face score base, fe = |1 - 2 theta/pi| a^-dis (default 3)\n"
+    "  --pillow MODE        auto (default), always or never: the layer along the new boundary\n"
+    "  --no-pillow-corners  no extra pillows where a boundary quad has 3 nodes on one curve\n"
+    "  --smooth-sweeps N    at most N smoothing sweeps (default: until settled)\n"
+    "  --delete-depth D     a hex goes when a node lies deeper than D h in a tool (default 0.05)\n"
+    "  --no-relax           no validity fallback (the report then shows the first result)\n"
+    "  --keep-invalid       write OUTPUT even when no valid mesh was reached, the bad hexes\n"
+    "                       flagged in the cell array hexcut_invalid (still exit 3)\n"
+    "  --binary             binary legacy VTK (.vtk output only)\n"
+    "  -q, --quiet          no summary line and no notices\n"
+    "  --version, -h/--help\n"
+    "Output paths may not name an input or each other; every file is written under a temporary\n"
+    "name and renamed only when all of them are complete.\n"
+    "Exit codes: 0 a valid mesh was written; 2 bad input, bad usage or a failed write (one line\n"
+    "on stderr, no file replaced); 3 no valid mesh could be reached (one line naming where).\n"
+    "HEXCUT_DEBUG=1 prints the matching and the bad hexes on stderr.\n";
+
 [[noreturn]] void usage_error(const std::string& _msg) {
-  std::fprintf(stderr, "hexcut: %s (usage: hexcut INPUT TOOL [TOOL2 ...] [-t TOOL]... -o OUTPUT [--report R.json] [--nages N.vtk] [--lambda L] [--a A] [--pillow auto|always|never] [--binary] [--keep-invalid] [--quiet])\n", _msg.c_str());
+  std::fprintf(stderr, "hexcut: %s (usage: hexcut INPUT TOOL [TOOL2 ...] [-t TOOL]... -o OUTPUT [options]; hexcut --help lists them)\n", _msg.c_str());
   std::exit(2);
 }
 
@@ -67,10 +100,14 @@ Args parse(int argc, char** argv) {
       else if (m == "never") a.pillow = hexcut::PillowMode::Never;
       else usage_error("--pillow takes auto, always or never, got '" + m + "'");
     } else if (s == "--smooth-sweeps") a.sweeps = int(number("--smooth-sweeps", value()));
+    else if (s == "--delete-depth") a.delete_depth = number("--delete-depth", value());
     else if (s == "--binary") a.binary = true;
     else if (s == "--quiet" || s == "-q") a.quiet = true;
     else if (s == "-h" || s == "--help") {
-      std::printf("usage: hexcut INPUT TOOL [TOOL2 ...] [-t TOOL]... -o OUTPUT [--report R.json] [--nages N.vtk] [--lambda L] [--a A] [--pillow auto|always|never] [--binary] [--keep-invalid] [--quiet]\n");
+      std::fputs(help_text, stdout);
+      std::exit(0);
+    } else if (s == "--version") {
+      std::printf("hexcut %s\n", HEXCUT_VERSION_STRING);
       std::exit(0);
     } else if (!s.empty() && s[0] == '-') usage_error("unknown option " + s);
     else pos.push_back(s);
@@ -84,13 +121,56 @@ Args parse(int argc, char** argv) {
   return a;
 }
 
-void write_text(const std::string& _path, const std::string& _text) {
-  const std::string tmp = _path + ".tmp";
-  {
-    std::ofstream f(tmp);
-    if (!(f << _text)) throw hexcut::IoError(_path, "", "cannot write the report");
+namespace fs = std::filesystem;
+
+// Two names for one file: the same inode when both exist (hard and symbolic links included),
+// else the same normalised absolute path.
+bool same_file(const std::string& _a, const std::string& _b) {
+  std::error_code ea, eb;
+  if (fs::exists(_a, ea) && fs::exists(_b, eb)) {
+    bool eq = fs::equivalent(_a, _b, ea);
+    if (!ea) return eq;
   }
-  if (std::rename(tmp.c_str(), _path.c_str()) != 0) throw hexcut::IoError(_path, "", "cannot write the report");
+  fs::path ca = fs::weakly_canonical(fs::absolute(_a, ea), ea), cb = fs::weakly_canonical(fs::absolute(_b, eb), eb);
+  return !ea && !eb ? ca == cb : fs::absolute(_a).lexically_normal() == fs::absolute(_b).lexically_normal();
+}
+
+// Every output path is checked before any work: it may not name an input or another output
+// (the run would destroy it), a folder or a special file, nor lie in a folder that is missing.
+void check_paths(const Args& _a) {
+  auto refuse = [](const std::string& _msg) {
+    std::fprintf(stderr, "hexcut: %s\n", _msg.c_str());
+    std::exit(2);
+  };
+  std::vector<std::pair<std::string, std::string>> ins{{"INPUT", _a.input}}, outs;
+  for (const auto& t : _a.tools) ins.emplace_back("TOOL", t);
+  if (!_a.output.empty()) outs.emplace_back("-o", _a.output);
+  if (!_a.report.empty()) outs.emplace_back("--report", _a.report);
+  if (!_a.nages.empty()) outs.emplace_back("--nages", _a.nages);
+  for (std::size_t i = 0; i < outs.size(); ++i) {
+    const auto& [opt, path] = outs[i];
+    std::error_code ec;
+    auto st = fs::status(path, ec);
+    if (fs::is_directory(st)) refuse(opt + " '" + path + "' is a folder, not a file");
+    if (fs::exists(st) && !fs::is_regular_file(st)) refuse(opt + " '" + path + "' is a special file, not a regular file");
+    fs::path dir = fs::path(path).parent_path();
+    if (!dir.empty() && !fs::is_directory(dir, ec)) refuse(opt + " '" + path + "': folder '" + dir.string() + "' does not exist");
+    for (const auto& [what, in] : ins)
+      if (same_file(path, in)) refuse(opt + " '" + path + "' is the " + what + " file; the run would overwrite it");
+    for (std::size_t j = 0; j < i; ++j)
+      if (same_file(path, outs[j].second)) refuse(opt + " and " + outs[j].first + " name the same file '" + path + "'");
+  }
+  if (!_a.output.empty()) {
+    std::string ext = fs::path(_a.output).extension().string();
+    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    if (ext != ".vtk" && ext != ".msh") refuse("-o '" + _a.output + "': unknown output format '" + ext + "' (expected .vtk or .msh)");
+    if (_a.binary && ext != ".vtk") refuse("--binary applies to .vtk output only");
+  }
+  if (!_a.nages.empty()) {
+    std::string ext = fs::path(_a.nages).extension().string();
+    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    if (ext != ".vtk") refuse("--nages '" + _a.nages + "': NAGES are written as .vtk");
+  }
 }
 
 // --binary picks binary legacy VTK; other formats by extension.
@@ -110,8 +190,12 @@ struct CliTraits : hexcut::DefaultCutTraits {
 
 int main(int argc, char** argv) {
   Args args = parse(argc, argv);
-  bool wrote_output = false, wrote_nages = false;
+  check_paths(args);
+  hexcut::remove_temp_files_on_signal();  // an interrupted run leaves no *.tmp-XXXXXX
   try {
+    // Every file of the run is written to a temporary and renamed only when all are written: a
+    // failure anywhere replaces no file and removes the temporaries.
+    hexcut::detail::CommitGroup files;
     // wall time of each step around the cut, for the report
     std::vector<std::pair<std::string, double>> io;
     auto t = std::chrono::steady_clock::now();
@@ -143,6 +227,7 @@ int main(int argc, char** argv) {
     opt.pillow_corners = args.pillow_corners;
     if (std::getenv("HEXCUT_DEBUG")) opt.on_debug = [](const std::string& s) { std::fprintf(stderr, "%s\n", s.c_str()); };
     if (args.sweeps >= 0) opt.smoothing.max_sweeps = args.sweeps;
+    if (args.delete_depth >= 0) opt.delete_depth = args.delete_depth;
     if (!args.quiet && mesh.n_cells() >= 50000)
       opt.on_stage = [](const std::string& s) { std::fprintf(stderr, "hexcut: %s...\n", s.c_str()); };
     // several tools: one cut after the other, each on the result of the one before
@@ -154,7 +239,7 @@ int main(int argc, char** argv) {
       hexcut::HexCutterT<hexcut::HexMesh, CliTraits> cutter(hexcut::RuntimeWeights{args.lambda, args.a}, opt);
       hexcut::CutReport r = cutter.cut(mesh, tools[k]);
       lap("cut");
-      if (!args.nages.empty()) { hexcut::write_nages_vtk(args.nages, cutter.nages(), tools[k]); wrote_nages = true; }
+      if (!args.nages.empty()) hexcut::write_nages_vtk(args.nages, cutter.nages(), tools[k]);
       if (!r.notice.empty()) notices.push_back(tools.size() > 1 ? args.tools[k] + ": " + r.notice : r.notice);
       changed = changed || !r.unchanged;
       if (k == 0) rep = std::move(r);
@@ -183,15 +268,15 @@ int main(int argc, char** argv) {
           out.cell_data.push_back(std::move(flag));
         }
         write_output(args, out);
-        wrote_output = true;
       }
     }
     lap("write");
     if (!args.report.empty()) {
       hexcut::CutReport with_io = rep;
       with_io.io_seconds = io;
-      write_text(args.report, hexcut::to_json(with_io));
+      hexcut::write_text_file(args.report, hexcut::to_json(with_io));
     }
+    files.commit_all();
     if (!rep.valid) {
       std::fprintf(stderr, "hexcut: %s%s\n", rep.invalid_reason.c_str(),
                    args.keep_invalid && !args.output.empty() ? " (written with --keep-invalid; bad hexes flagged in hexcut_invalid)" : "");
@@ -203,9 +288,7 @@ int main(int argc, char** argv) {
                   rep.seconds_total);
     return 0;
   } catch (const std::exception& e) {
-    // never leave a result of a failed run
-    if (wrote_output) std::remove(args.output.c_str());
-    if (wrote_nages) std::remove(args.nages.c_str());
+    // the commit group has removed the temporaries; no file was replaced
     std::string msg = e.what();
     for (auto& c : msg) if (c == '\n') c = ' ';
     std::fprintf(stderr, "hexcut: %s\n", msg.c_str());

@@ -57,6 +57,10 @@ if(HEXCUT_BUILD_EXAMPLES)
     COMMAND ${HEXCUT_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/validity_cli.sh
       $<TARGET_FILE:hexcut-cli> ${PROJECT_SOURCE_DIR}/examples/data)
   set_tests_properties(hexcut_cli_validity PROPERTIES TIMEOUT 300 LABELS cli)
+  add_test(NAME hexcut_cli_paths
+    COMMAND ${HEXCUT_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/paths_cli.sh
+      $<TARGET_FILE:hexcut-cli> ${PROJECT_SOURCE_DIR}/examples/data)
+  set_tests_properties(hexcut_cli_paths PROPERTIES TIMEOUT 300 LABELS cli)
 
   if(EXISTS ${_hexcut_shared}/eval/gen_family.py)
     # One case of each random family (fixed seed), judged by the evaluator: never an invalid

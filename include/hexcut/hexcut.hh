@@ -2,6 +2,7 @@
 /// \file hexcut.hh
 /// Everything a downstream code needs for a cut with the default (CGAL) policies:
 /// the mesh, its readers and writers, tool surfaces, the cutter and its traits.
+#include <hexcut/Version.hh>
 #include <hexcut/Core/Generators.hh>
 #include <hexcut/Core/HexMeshIO.hh>
 #include <hexcut/Core/HexMeshT.hh>

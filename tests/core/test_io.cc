@@ -746,6 +746,48 @@ TEST_CASE("io: a failed write leaves no file behind") {
     CHECK(e.path().string().find(".tmp-") == std::string::npos);
 }
 
+TEST_CASE("io: a commit group replaces no file unless every write of it succeeded") {
+  MeshData m = make_grid(1, 1, 2);
+  const std::string a = io_path("group_a.vtk"), b = io_path("group_b.msh");
+  auto temps = [] {
+    int n = 0;
+    for (const auto& e : fs::directory_iterator(io_dir())) n += e.path().string().find(".tmp-") != std::string::npos;
+    return n;
+  };
+  auto registered = [] {
+    int n = 0;
+    auto& r = hexcut::detail::temp_registry();
+    for (int i = 0; i < hexcut::detail::TempRegistry::slots; ++i) n += r.used[i] != 0;
+    return n;
+  };
+  hexcut::write_text_file(a, "earlier a");
+  {  // the second write fails: the first file stays as it was, and both temporaries go
+    hexcut::detail::CommitGroup g;
+    hexcut::write_vtk(a, m);
+    CHECK(registered() == 1);  // the written temporary waits for the group, removable on a signal
+    MeshData bad = m;
+    bad.cell_data[0].values.pop_back();
+    CHECK_THROWS_AS(hexcut::write_msh(b, bad), IoError);
+  }
+  CHECK(slurp(a) == "earlier a");
+  CHECK(!fs::exists(b));
+  CHECK(temps() == 0);
+  CHECK(registered() == 0);
+  {  // both succeed: nothing is renamed before commit_all()
+    hexcut::detail::CommitGroup g;
+    hexcut::write_vtk(a, m);
+    hexcut::write_msh(b, m);
+    CHECK(slurp(a) == "earlier a");
+    CHECK(!fs::exists(b));
+    CHECK(temps() == 2);
+    g.commit_all();
+  }
+  CHECK(hexcut::read_vtk(a).hexes.size() == 2);
+  CHECK(hexcut::read_msh(b).hexes.size() == 2);
+  CHECK(temps() == 0);
+  CHECK(registered() == 0);
+}
+
 TEST_CASE("io: the shared test cases read") {
   const fs::path cases = fs::path(HEXCUT_SHARED_DIR) / "cases";
   if (!fs::is_directory(cases)) return;

@@ -4,6 +4,7 @@
 /// curves (polylines through their points), POLYGONS for the face patches (their tool
 /// triangles inside the mesh); cell data `kind` = 0 gp, 1 ip, 2 ge, 3 il, 4 f.
 #include <hexcut/Cut/Nages.hh>
+#include <hexcut/IO/IOCommon.hh>
 #include <cstdio>
 #include <filesystem>
 
@@ -27,29 +28,32 @@ inline void write_nages_vtk(const std::string& _path, const Nages& _N, const Too
       polys.push_back(poly);
       pkind.push_back(int(NagesKind::f));
     }
-  const std::string tmp = _path + ".tmp";
-  FILE* f = std::fopen(tmp.c_str(), "w");
-  if (!f) throw IoError(_path, "", "cannot open for writing");
-  std::fprintf(f, "# vtk DataFile Version 3.0\nhexcut NAGES\nASCII\nDATASET POLYDATA\nPOINTS %zu double\n", pts.size());
-  for (auto& p : pts) std::fprintf(f, "%.17g %.17g %.17g\n", p.x(), p.y(), p.z());
-  std::fprintf(f, "VERTICES %zu %zu\n", _N.points.size(), 2 * _N.points.size());
-  for (std::size_t i = 0; i < _N.points.size(); ++i) std::fprintf(f, "1 %zu\n", i);
+  // through a temporary file, as the mesh writers: a failed write leaves nothing at _path
+  detail::AtomicFile f(_path);
+  std::string& out = f.buf();
+  char line[128];
+  auto put = [&](const char* _fmt, auto... _v) {
+    std::snprintf(line, sizeof line, _fmt, _v...);
+    out += line;
+  };
+  out += "# vtk DataFile Version 3.0\nhexcut NAGES\nASCII\nDATASET POLYDATA\n";
+  put("POINTS %zu double\n", pts.size());
+  for (auto& p : pts) put("%.17g %.17g %.17g\n", p.x(), p.y(), p.z());
+  put("VERTICES %zu %zu\n", _N.points.size(), 2 * _N.points.size());
+  for (std::size_t i = 0; i < _N.points.size(); ++i) put("1 %zu\n", i);
   std::size_t ls = 0, ps = 0;
   for (auto& l : lines) ls += l.size() + 1;
   for (auto& p : polys) ps += p.size() + 1;
-  std::fprintf(f, "LINES %zu %zu\n", lines.size(), ls);
-  for (auto& l : lines) { std::fprintf(f, "%zu", l.size()); for (int i : l) std::fprintf(f, " %d", i); std::fprintf(f, "\n"); }
-  std::fprintf(f, "POLYGONS %zu %zu\n", polys.size(), ps);
-  for (auto& p : polys) { std::fprintf(f, "%zu", p.size()); for (int i : p) std::fprintf(f, " %d", i); std::fprintf(f, "\n"); }
+  put("LINES %zu %zu\n", lines.size(), ls);
+  for (auto& l : lines) { put("%zu", l.size()); for (int i : l) put(" %d", i); out += '\n'; f.maybe_flush(); }
+  put("POLYGONS %zu %zu\n", polys.size(), ps);
+  for (auto& p : polys) { put("%zu", p.size()); for (int i : p) put(" %d", i); out += '\n'; f.maybe_flush(); }
   // VTK orders polydata cells as verts, lines, polys
-  std::fprintf(f, "CELL_DATA %zu\nSCALARS kind int 1\nLOOKUP_TABLE default\n", vkind.size() + lkind.size() + pkind.size());
-  for (int k : vkind) std::fprintf(f, "%d\n", k);
-  for (int k : lkind) std::fprintf(f, "%d\n", k);
-  for (int k : pkind) std::fprintf(f, "%d\n", k);
-  bool ok = std::fflush(f) == 0;
-  ok = std::fclose(f) == 0 && ok;
-  if (!ok) { std::remove(tmp.c_str()); throw IoError(_path, "", "write failed"); }
-  std::filesystem::rename(tmp, _path);
+  put("CELL_DATA %zu\nSCALARS kind int 1\nLOOKUP_TABLE default\n", vkind.size() + lkind.size() + pkind.size());
+  for (int k : vkind) put("%d\n", k);
+  for (int k : lkind) put("%d\n", k);
+  for (int k : pkind) put("%d\n", k);
+  f.commit();
 }
 
 } // namespace hexcut

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <charconv>
+#include <csignal>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -21,6 +22,7 @@
 #include <string_view>
 #include <system_error>
 #include <vector>
+#include <unistd.h>
 
 namespace hexcut {
 namespace detail {
@@ -331,8 +333,81 @@ inline bool all_integers(const std::vector<double>& _v, double _max) {
   return true;
 }
 
+/// Temporary files being written, kept where a signal handler can reach them without
+/// allocating: fixed slots of fixed-size paths.
+struct TempRegistry {
+  static constexpr int slots = 32;
+  static constexpr std::size_t max_path = 4096;
+  char path[slots][max_path];
+  volatile std::sig_atomic_t used[slots];
+};
+inline TempRegistry& temp_registry() {
+  static TempRegistry r{};
+  return r;
+}
+/// The slot holding `_path`, or -1 when all are taken or the path is too long (the file is then
+/// still removed on every error, only not on a signal).
+inline int register_temp(const std::string& _path) {
+  auto& r = temp_registry();
+  if (_path.size() + 1 > TempRegistry::max_path) return -1;
+  for (int i = 0; i < TempRegistry::slots; ++i)
+    if (!r.used[i]) {
+      std::memcpy(r.path[i], _path.c_str(), _path.size() + 1);
+      r.used[i] = 1;
+      return i;
+    }
+  return -1;
+}
+inline void unregister_temp(int _slot) {
+  if (_slot >= 0) temp_registry().used[_slot] = 0;
+}
+extern "C" inline void remove_temps_and_reraise(int _sig) {
+  auto& r = temp_registry();
+  for (int i = 0; i < TempRegistry::slots; ++i)
+    if (r.used[i]) ::unlink(r.path[i]);
+  std::signal(_sig, SIG_DFL);
+  std::raise(_sig);
+}
+
+class AtomicFile;
+/// While one is alive on this thread, AtomicFile::commit() closes its temporary but leaves the
+/// rename to commit_all(): a run writing several files replaces none of them unless all were
+/// written. Destroyed without commit_all(), it removes the temporaries; no final file is touched.
+class CommitGroup {
+public:
+  CommitGroup() : outer_(current()) { current() = this; }
+  ~CommitGroup() {
+    current() = outer_;
+    for (auto& p : pending_) { std::remove(p.tmp.c_str()); unregister_temp(p.slot); }
+  }
+  CommitGroup(const CommitGroup&) = delete;
+  CommitGroup& operator=(const CommitGroup&) = delete;
+  /// Renames every temporary onto its final path, in the order written.
+  void commit_all() {
+    for (std::size_t i = 0; i < pending_.size(); ++i) {
+      auto& p = pending_[i];
+      if (std::rename(p.tmp.c_str(), p.path.c_str()) != 0)
+        throw IoError(p.path, "rename", std::string("cannot rename temporary file: ") + std::strerror(errno));
+      unregister_temp(p.slot);
+      p.tmp.clear();
+    }
+    pending_.clear();
+  }
+  static CommitGroup*& current() {
+    thread_local CommitGroup* g = nullptr;
+    return g;
+  }
+
+private:
+  friend class AtomicFile;
+  struct Pending { std::string path, tmp; int slot; };
+  std::vector<Pending> pending_;
+  CommitGroup* outer_;
+};
+
 /// A file written as "<path>.tmp-XXXXXX" and renamed onto `path` by commit(): a failed or
 /// interrupted write never leaves a half-written file under the final name. Writes are buffered.
+/// The temporary is registered for remove_temp_files_on_signal().
 class AtomicFile {
 public:
   explicit AtomicFile(const std::string& _path) : path_(_path) {
@@ -348,11 +423,12 @@ public:
     }
     if (!f_)
       throw IoError(_path, "open", std::string("cannot create temporary file: ") + std::strerror(errno));
+    slot_ = register_temp(tmp_);
     buf_.reserve(1 << 20);
   }
   ~AtomicFile() {
     if (f_) std::fclose(f_);
-    if (!committed_) std::remove(tmp_.c_str());
+    if (!committed_) { std::remove(tmp_.c_str()); unregister_temp(slot_); }
   }
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;
@@ -372,13 +448,20 @@ public:
     int rc = std::fclose(f_);
     f_ = nullptr;
     if (rc != 0) throw IoError(path_, "write", std::string("write failed: ") + std::strerror(errno));
+    if (CommitGroup* g = CommitGroup::current()) {
+      g->pending_.push_back({path_, tmp_, slot_});  // the group renames or removes it now
+      committed_ = true;
+      return;
+    }
     if (std::rename(tmp_.c_str(), path_.c_str()) != 0)
       throw IoError(path_, "rename", std::string("cannot rename temporary file: ") + std::strerror(errno));
+    unregister_temp(slot_);
     committed_ = true;
   }
 
 private:
   std::string path_, tmp_;
+  int slot_ = -1;
   std::FILE* f_ = nullptr;
   std::string buf_;
   bool committed_ = false;
@@ -394,4 +477,18 @@ inline void append_be(std::string& _out, T _v) {
 }
 
 } // namespace detail
+
+/// For programs: on SIGINT, SIGTERM or SIGHUP, removes the temporary files of writes in flight,
+/// then ends the process by the signal as before. The library never installs handlers itself.
+inline void remove_temp_files_on_signal() {
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) std::signal(sig, detail::remove_temps_and_reraise);
+}
+
+/// Writes `_text` to `_path` through a temporary file in the same folder.
+inline void write_text_file(const std::string& _path, const std::string& _text) {
+  detail::AtomicFile f(_path);
+  f.buf() = _text;
+  f.commit();
+}
+
 } // namespace hexcut

@@ -17,6 +17,7 @@
 #include <OpenMesh/Core/IO/reader/STLReader.hh>
 
 #include <hexcut/Core/Types.hh>
+#include <hexcut/IO/IOCommon.hh>
 #include <hexcut/Tool/ToolMesh.hh>
 
 #include <algorithm>
@@ -367,10 +368,8 @@ inline std::vector<Vec3> parse_ply_vertices(const std::string& _path, const std:
 inline ToolMesh read_tool(const std::string& _path, ReadToolInfo* _info = nullptr) {
   detail::register_tool_readers();
 
-  std::ifstream in(_path, std::ios::binary);
-  if (!in) throw IoError(_path, "", "cannot open file (missing or unreadable)");
-  std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  in.close();
+  // refuses FIFOs, devices and links to them, as the mesh reader does (no hang on /dev/zero)
+  std::string data = detail::read_whole_file(_path);
   if (data.empty()) throw IoError(_path, "", "empty file");
 
   const std::string ext = detail::tool_lower_ext(_path);
