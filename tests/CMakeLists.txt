@@ -62,6 +62,13 @@ if(HEXCUT_BUILD_EXAMPLES)
       $<TARGET_FILE:hexcut-cli> ${PROJECT_SOURCE_DIR}/examples/data)
   set_tests_properties(hexcut_cli_paths PROPERTIES TIMEOUT 300 LABELS cli)
 
+  if(EXISTS ${_hexcut_shared}/repro/inputs)
+    # Inputs that once crashed, hung, over-read or cut invalidly: each ends as listed.
+    add_test(NAME hexcut_cli_repro
+      COMMAND ${HEXCUT_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/repro_cli.sh
+        $<TARGET_FILE:hexcut-cli> ${_hexcut_shared}/repro)
+    set_tests_properties(hexcut_cli_repro PROPERTIES TIMEOUT 900 LABELS cli SKIP_RETURN_CODE 77)
+  endif()
   if(EXISTS ${_hexcut_shared}/eval/gen_family.py)
     # One case of each random family (fixed seed), judged by the evaluator: never an invalid
     # mesh with exit 0 (scripts/families.sh runs whole batches).

@@ -317,6 +317,24 @@ TEST_CASE("io: binary VTK 5.1 layout built by hand") {
   CHECK(m.cell_data[0].integral);
 }
 
+TEST_CASE("io: binary CELLS whose size is too small for its count never read past the file") {
+  // 2 cells but CELLS size 9: one cell's numbers, and the file ends right after them (the
+  // reader used to read the second count beyond the buffer)
+  std::string s = "# vtk DataFile Version 3.0\nx\nBINARY\nDATASET UNSTRUCTURED_GRID\nPOINTS 8 float\n";
+  const float xyz[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+  for (const auto& x : xyz)
+    for (float v : x) be<float>(s, v);
+  s += "\nCELLS 2 9\n";
+  for (int32_t i : {8, 0, 1, 2, 3, 4, 5, 6, 7}) be<int32_t>(s, i);
+  std::string p = put("io_cells_short.vtk", s);
+  try {
+    hexcut::read_vtk(p);
+    FAIL("no IoError");
+  } catch (const IoError& e) {
+    CHECK(std::string(e.what()).find("cell 1: the CELLS size 9 is used up by the 1 cell before it") != std::string::npos);
+  }
+}
+
 TEST_CASE("io: MSH 2.2 written by hand") {
   // Sparse node tags, boundary elements (point, line, triangle, quad) skipped, physical and
   // elementary tags, elements out of tag order.

@@ -93,7 +93,7 @@ TEST_CASE("read_tool: a sphere from binary STL stays one connected closed surfac
 
 TEST_CASE("read_tool: bad files") {
   SUBCASE("missing") {
-    CHECK(has(read_msg(tmp("nope.stl")), "nope.stl: cannot open file"));
+    CHECK(has(read_msg(tmp("nope.stl")), "nope.stl: open: cannot open file: no such file"));
   }
   SUBCASE("empty") {
     write_file(tmp("empty.stl"), "");
@@ -138,13 +138,41 @@ TEST_CASE("read_tool: bad files") {
     write_file(tmp("mesh.xyz"), "1 2 3\n");
     CHECK(has(read_msg(tmp("mesh.xyz")), "unsupported format '.xyz'"));
   }
+  SUBCASE("PLY headers OpenMesh would hang or crash on are refused first") {
+    const std::string body = "element vertex 3\nproperty double x\nproperty double y\nproperty double z\n"
+                             "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+    write_file(tmp("fmt.ply"), "ply\nformat ascii +\n" + body);
+    CHECK(has(read_msg(tmp("fmt.ply")), "fmt.ply: line 2: bad PLY header line 'format ascii +'"));
+    write_file(tmp("kw.ply"), "ply\nformat ascii 1.0\nelemen vertex 3\n" + body.substr(body.find('\n') + 1));
+    CHECK(has(read_msg(tmp("kw.ply")), "kw.ply: line 3: bad PLY header line 'elemen vertex 3': unknown keyword 'elemen'"));
+  }
+  SUBCASE("OFF counts followed by junk") {
+    write_file(tmp("junk.off"), "OFF 0 000000 OFF 0 01\n");
+    CHECK(has(read_msg(tmp("junk.off")), "junk.off: line 1: bad OFF header: expected vertex and face counts"));
+  }
   SUBCASE("vertices but no faces") {
     write_file(tmp("nofaces.off"), "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n");
-    CHECK(has(read_msg(tmp("nofaces.off")), "no faces (3 vertices"));
+    CHECK(has(read_msg(tmp("nofaces.off")), "nofaces.off: line 2: OFF header announces 3 vertices and 0 faces: no surface"));
   }
   SUBCASE("truncated OFF") {
     write_file(tmp("short.off"), "OFF\n8 12 0\n0 0 0\n1 0 0\n");
     CHECK(has(read_msg(tmp("short.off")), "truncated OFF"));
+  }
+}
+
+TEST_CASE("check_tool: orientation does not depend on where the tool lies") {
+  // a 1e-3 cube moved 1e6 (and 1e9) from the origin: summed about the origin its signed volume
+  // cancels to rounding noise; about its own centre it is exact
+  for (double off : {0.0, 1e6, 1e9}) {
+    Soup c = make_cube();
+    for (auto& p : c.v) p = 1e-3 * p + Vec3(off, -off, off);
+    ToolReport r = inspect_tool(to_mesh(c));
+    INFO("offset " << off);
+    CHECK(r.closed);
+    CHECK(r.oriented);
+    CHECK(r.volume == doctest::Approx(1e-9).epsilon(1e-3));
+    c.flip();
+    CHECK(!inspect_tool(to_mesh(c)).oriented);
   }
 }
 

@@ -129,7 +129,7 @@ TEST_CASE("cgal kernel: closest_on_patch") {
   for (int i = 0; i < 2; ++i)
     for (int pch = 0; pch < 6; ++pch) CHECK(k.closest_on_patch(Vec3(0.5, 0.5, 0.5), pch).sq_dist == doctest::Approx(0.25));
   CHECK_THROWS_AS(k.closest_on_patch(p, 6), std::out_of_range);
-  CHECK_THROWS_AS(k.set_patches(std::vector<int>(3, 0), 1), std::invalid_argument);
+  CHECK_THROWS_AS(k.set_patches(std::vector<int>(3, 0), 1), hexcut::Error);
 }
 
 TEST_CASE("cgal kernel: a hint never changes the answer (random points, fixed seed)") {

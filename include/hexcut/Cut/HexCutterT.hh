@@ -167,6 +167,16 @@ const CutReport& HexCutterT<Mesh, Traits>::cut(Mesh& _m, const ToolMesh& _tool) 
   report_ = CutReport{};
   report_.n_hex_in = _m.n_cells();
   report_.n_nodes_in = _m.n_vertices();
+  // Coordinates whose squares overflow (|x| > 1e150) make distances infinite; refuse them here,
+  // with the place, rather than deep inside a stage.
+  constexpr double max_coordinate = 1e150;
+  auto in_range = [&](const Vec3& _p) { return _p.allFinite() && _p.cwiseAbs().maxCoeff() <= max_coordinate; };
+  for (auto v : _m.vertices())
+    if (!in_range(_m.point(v)))
+      throw Error("mesh node " + std::to_string(v.idx()) + ": coordinate non-finite or beyond 1e150");
+  for (auto v : _tool.vertices())
+    if (!in_range(detail::tool_vec3(_tool.point(v))))
+      throw Error("tool vertex " + std::to_string(v.idx()) + ": coordinate non-finite or beyond 1e150");
   if (opt_.check_tool) {
     hexcut::check_tool(_tool, "tool");
     if constexpr (detail::has_self_intersection<Kernel, ToolMesh>::value)
@@ -188,6 +198,19 @@ const CutReport& HexCutterT<Mesh, Traits>::cut(Mesh& _m, const ToolMesh& _tool) 
     st.counts = {{"tool_feature_curves", double(fg.curves.size())}, {"tool_corners", double(fg.corners.size())},
                  {"mesh_boundary_patches", double(bm.n_patches)}, {"mesh_sharp_curves", double(bm.sharp_curves.size())}};
   });
+  {
+    // Mesh and tool at scales a million apart: the tool cannot be resolved by the cells, and the
+    // intersections between their triangles lose every digit (CGAL's constructions overflow).
+    const double tool_size = (tk->bbox_max() - tk->bbox_min()).norm();
+    const double mesh_size = (bk->bbox_max() - bk->bbox_min()).norm();
+    if (!(tool_size > 1e-6 * bm.h) || !(mesh_size > 1e-6 * tool_size))
+    {
+      char msg[200];
+      std::snprintf(msg, sizeof msg, "the tool (size %.3g) and the mesh (size %.3g, cells %.3g) are more than a million times apart in scale",
+                    tool_size, mesh_size, bm.h);
+      throw Error(msg);
+    }
+  }
   report_.quality_in = mesh_quality(_m);
   if (report_.quality_in.inverted > 0)
     report_.notice = std::to_string(report_.quality_in.inverted) + " input hexes are inverted or degenerate";

@@ -214,7 +214,8 @@ public:
     return count(v, tok_, _what, _min_bytes_each);
   }
 
-  // Binary values. need() first; get<T>() assumes the bytes are there.
+  // Binary values. need() first, for one clear message per array; get<T>() checks again, so a
+  // count that disagrees with the bytes checked can never read past the buffer.
   void need(size_t _bytes, const std::string& _what) const {
     if (_bytes > remaining())
       fail("unexpected end of file in " + _what + ": " + std::to_string(_bytes) + " bytes needed, " +
@@ -222,6 +223,7 @@ public:
   }
   template <class T>
   T get(bool _swap) {
+    if (sizeof(T) > remaining()) fail("unexpected end of file in binary data");
     T v;
     unsigned char tmp[sizeof(T)];
     std::memcpy(tmp, p_, sizeof(T));

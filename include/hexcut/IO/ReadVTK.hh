@@ -388,6 +388,10 @@ private:
     offs_.push_back(0);
     size_t used = 0;
     for (size_t i = 0; i < ncells; ++i) {
+      // the count itself is one of the `size` numbers: none left means the sizes disagree
+      if (used >= size)
+        fail(c_.pos(), "cell " + std::to_string(i) + ": the CELLS size " + std::to_string(size) +
+                           " is used up by the " + plural(i, "cell") + " before it");
       const char* at = nullptr;
       long long k = read_index(i32, "cell point count", at);
       cell_loc_.push_back(c_.offset(at));

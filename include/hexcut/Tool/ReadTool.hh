@@ -10,6 +10,7 @@
 /// before any importer sees them): they have no area, and their two edges a-b, b-a cancel, so
 /// dropping them changes neither volume nor topology. ReadToolInfo counts them.
 #include <OpenMesh/Core/IO/MeshIO.hh>
+#include <OpenMesh/Core/System/omstream.hh>
 #include <OpenMesh/Core/IO/importer/ImporterT.hh>
 #include <OpenMesh/Core/IO/reader/OBJReader.hh>
 #include <OpenMesh/Core/IO/reader/OFFReader.hh>
@@ -268,16 +269,21 @@ inline std::vector<Vec3> parse_off_vertices(const std::string& _path, const std:
   const int cline = lines[li - 1].first;
   long nv = -1, nf = -1;
   try {
-    if (counts.size() < 2) throw 0;
+    // exactly "nv nf [ne]": anything else on the line is junk OpenMesh would misread
+    if (counts.size() < 2 || counts.size() > 3) throw 0;
     std::size_t pos;
     nv = std::stol(counts[0], &pos);
     if (pos != counts[0].size()) throw 0;
     nf = std::stol(counts[1], &pos);
     if (pos != counts[1].size()) throw 0;
+    if (counts.size() == 3 && (std::stol(counts[2], &pos), pos != counts[2].size())) throw 0;
   } catch (...) {
     throw IoError(_path, "line " + std::to_string(cline), "bad OFF header: expected vertex and face counts");
   }
   if (nv < 0 || nf < 0) throw IoError(_path, "line " + std::to_string(cline), "negative counts in OFF header");
+  if (nv < 3 || nf < 1)
+    throw IoError(_path, "line " + std::to_string(cline),
+                  "OFF header announces " + std::to_string(nv) + " vertices and " + std::to_string(nf) + " faces: no surface");
   if (lines.size() < li + std::size_t(nv) + std::size_t(nf))
     throw IoError(_path, "line " + std::to_string(lines.back().first),
                   "truncated OFF: header announces " + std::to_string(nv) + " vertices and " +
@@ -319,23 +325,53 @@ inline std::vector<Vec3> parse_ply_vertices(const std::string& _path, const std:
   bool ascii = false;
   struct Elem { std::string name; long n; std::vector<std::string> props; bool scalar = true; };
   std::vector<Elem> elems;
+  // The header is checked line by line before OpenMesh sees it: its reader loops forever on
+  // some edited format lines and crashes on some edited element lines.
+  auto is_type = [](const std::string& _t) {
+    static const char* const types[] = {"char", "uchar", "short", "ushort", "int", "uint", "float", "double",
+                                        "int8", "uint8", "int16", "uint16", "int32", "uint32", "float32", "float64"};
+    for (const char* k : types) if (_t == k) return true;
+    return false;
+  };
+  bool have_format = false;
   for (; i < lines.size(); ++i) {
     const auto& t = lines[i].second;
+    auto bad = [&](const std::string& _why) {
+      std::string l;
+      for (const auto& w : t) l += (l.empty() ? "" : " ") + w;
+      throw IoError(_path, "line " + std::to_string(lines[i].first), "bad PLY header line '" + l + "': " + _why);
+    };
     if (t[0] == "end_header") { end_header = i; break; }
-    if (t[0] == "format" && t.size() > 1) ascii = t[1] == "ascii";
-    if (t[0] == "element" && t.size() > 2) {
+    if (t[0] == "comment" || t[0] == "obj_info") continue;
+    if (t[0] == "format") {
+      if (have_format || i != 1) bad("the format line comes once, right after 'ply'");
+      if (t.size() != 3 || t[2] != "1.0" || (t[1] != "ascii" && t[1] != "binary_little_endian" && t[1] != "binary_big_endian"))
+        bad("expected 'format ascii|binary_little_endian|binary_big_endian 1.0'");
+      have_format = true;
+      ascii = t[1] == "ascii";
+    } else if (t[0] == "element") {
+      if (t.size() != 3) bad("expected 'element NAME COUNT'");
       Elem e;
       e.name = t[1];
-      try { e.n = std::stol(t[2]); } catch (...) {
-        throw IoError(_path, "line " + std::to_string(lines[i].first), "bad element count '" + t[2] + "'");
-      }
+      std::size_t pos = 0;
+      try { e.n = std::stol(t[2], &pos); } catch (...) { pos = 0; }
+      if (pos != t[2].size() || e.n < 0) bad("bad element count '" + t[2] + "'");
+      if (std::size_t(e.n) > _data.size()) bad("more elements than the file has bytes");
       elems.push_back(e);
-    }
-    if (t[0] == "property" && !elems.empty() && t.size() > 2) {
-      if (t[1] == "list") elems.back().scalar = false;
+    } else if (t[0] == "property") {
+      if (elems.empty()) bad("a property before any element");
+      if (t.size() == 5 && t[1] == "list") {
+        if (!is_type(t[2]) || !is_type(t[3])) bad("unknown list types");
+        elems.back().scalar = false;
+      } else if (t.size() != 3 || !is_type(t[1])) {
+        bad("expected 'property TYPE NAME' or 'property list TYPE TYPE NAME'");
+      }
       elems.back().props.push_back(t.back());
+    } else {
+      bad("unknown keyword '" + t[0] + "'");
     }
   }
+  if (!have_format && end_header != 0) throw IoError(_path, "line 2", "PLY header without a format line");
   if (end_header == 0) throw IoError(_path, "header", "truncated PLY: no end_header");
   if (!ascii || elems.empty() || elems[0].name != "vertex" || !elems[0].scalar) return {};
   int ix = -1, iy = -1, iz = -1;
@@ -406,6 +442,11 @@ inline ToolMesh read_tool(const std::string& _path, ReadToolInfo* _info = nullpt
   std::istringstream is(data);
   bool ok = false;
   try {
+    // OpenMesh reports problems on its own streams; ours are the IoErrors (one line per run)
+    struct Quiet {
+      Quiet() { omerr().disable(); omout().disable(); omlog().disable(); }
+      ~Quiet() { omerr().enable(); omout().enable(); omlog().enable(); }
+    } quiet;
     ok = OpenMesh::IO::IOManager().read(is, fmt == "STL" ? "stl" : ext, importer, opt);
   } catch (const std::exception& e) {
     throw IoError(_path, "", "cannot parse as " + fmt + ": " + e.what());

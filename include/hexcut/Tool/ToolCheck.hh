@@ -80,6 +80,17 @@ inline ToolAnalysis analyze_tool(const MeshT& _m) {
   // Canonical vertex per position (exact equality).
   std::vector<Vec3> pos(nv);
   for (int v = 0; v < nv; ++v) pos[v] = tool_vec3(_m.point(_m.vertex_handle(v)));
+  // Signed volumes are summed about the surface's own box centre, not the origin: far from the
+  // origin (a tool at 1e6) the origin-based sum cancels to noise and can flip its sign.
+  Vec3 centre = Vec3::Zero();
+  if (nv > 0) {
+    Vec3 lo = pos[0], hi = pos[0];
+    for (const auto& p : pos) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); }
+    centre = 0.5 * (lo + hi);
+  }
+  auto signed_volume = [&](const Vec3& _p, const Vec3& _q, const Vec3& _r) {
+    return (_p - centre).dot((_q - centre).cross(_r - centre)) / 6.0;
+  };
   std::vector<int> order(nv);
   std::iota(order.begin(), order.end(), 0);
   auto lex = [&](int i, int j) {
@@ -105,7 +116,7 @@ inline ToolAnalysis analyze_tool(const MeshT& _m) {
     const Vec3 &p = pos[t[0]], &q = pos[t[1]], &r = pos[t[2]];
     const Vec3 c = (q - p).cross(r - p);
     a.area += 0.5 * c.norm();
-    a.volume += p.dot(q.cross(r)) / 6.0;
+    a.volume += signed_volume(p, q, r);
     // Zero area: sine of the largest angle below 1e-12 (exactly collinear up to rounding).
     const double l2 = std::max((q - p).squaredNorm(), std::max((r - q).squaredNorm(), (p - r).squaredNorm()));
     const bool repeated = t[0] == t[1] || t[1] == t[2] || t[0] == t[2];
@@ -199,7 +210,7 @@ inline ToolAnalysis analyze_tool(const MeshT& _m) {
     auto& s = a.shells[shell_of[r]];
     const Vec3 &p = pos[tri[f][0]], &q = pos[tri[f][1]], &r2 = pos[tri[f][2]];
     s.n_faces++;
-    s.volume += p.dot(q.cross(r2)) / 6.0;
+    s.volume += signed_volume(p, q, r2);
     s.lo = s.lo.cwiseMin(p).cwiseMin(q).cwiseMin(r2);
     s.hi = s.hi.cwiseMax(p).cwiseMax(q).cwiseMax(r2);
   }

@@ -125,7 +125,11 @@ public:
   static std::optional<std::string> self_intersection(const ToolMeshT& _tool);
   std::optional<std::string> self_intersection() const { return self_intersection(*mesh_); }
 
-  static Point_3 to_cgal(const Vec3& _p) { return Point_3(_p[0], _p[1], _p[2]); }
+  // Every point enters CGAL here: a NaN or inf would reach GMP's exact arithmetic (SIGFPE).
+  static Point_3 to_cgal(const Vec3& _p) {
+    if (!_p.allFinite()) throw Error("a non-finite point reached the geometry kernel (coordinates out of range?)");
+    return Point_3(_p[0], _p[1], _p[2]);
+  }
   static Vec3 to_vec3(const Point_3& _p) { return Vec3(_p.x(), _p.y(), _p.z()); }
 
 private:

@@ -92,13 +92,13 @@ typename CgalKernelT<ToolMeshT>::Closest CgalKernelT<ToolMeshT>::closest(const V
 template <class ToolMeshT>
 void CgalKernelT<ToolMeshT>::set_patches(const std::vector<int>& _face_patch, int _n_patches) {
   if (_face_patch.size() != mesh_->n_faces())
-    throw std::invalid_argument("CgalKernelT::set_patches: " + std::to_string(_face_patch.size()) +
+    throw Error("CgalKernelT::set_patches: " + std::to_string(_face_patch.size()) +
                                 " labels for " + std::to_string(mesh_->n_faces()) + " faces");
   patch_faces_.assign(std::size_t(std::max(0, _n_patches)), {});
   for (auto f : mesh_->faces()) {
     const int p = _face_patch[f.idx()];
     if (p < 0 || p >= _n_patches)
-      throw std::invalid_argument("CgalKernelT::set_patches: face " + std::to_string(f.idx()) + " has patch " +
+      throw Error("CgalKernelT::set_patches: face " + std::to_string(f.idx()) + " has patch " +
                                   std::to_string(p) + ", not in [0, " + std::to_string(_n_patches) + ")");
     patch_faces_[p].push_back(f);
   }
