@@ -15,8 +15,6 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <iostream>
 
 namespace {
 
@@ -161,24 +159,20 @@ void check_paths(const Args& _a) {
       if (same_file(path, outs[j].second)) refuse(opt + " and " + outs[j].first + " name the same file '" + path + "'");
   }
   if (!_a.output.empty()) {
-    std::string ext = fs::path(_a.output).extension().string();
-    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    const std::string ext = hexcut::detail::mesh_extension(_a.output);
     if (ext != ".vtk" && ext != ".msh") refuse("-o '" + _a.output + "': unknown output format '" + ext + "' (expected .vtk or .msh)");
     if (_a.binary && ext != ".vtk") refuse("--binary applies to .vtk output only");
   }
   if (!_a.nages.empty()) {
-    std::string ext = fs::path(_a.nages).extension().string();
-    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-    if (ext != ".vtk") refuse("--nages '" + _a.nages + "': NAGES are written as .vtk");
+    if (hexcut::detail::mesh_extension(_a.nages) != ".vtk") refuse("--nages '" + _a.nages + "': NAGES are written as .vtk");
   }
 }
 
 // --binary picks binary legacy VTK; other formats by extension.
 void write_output(const Args& _a, const hexcut::MeshData& _d) {
-  const std::string& p = _a.output;
-  bool vtk = p.size() >= 4 && (p.compare(p.size() - 4, 4, ".vtk") == 0 || p.compare(p.size() - 4, 4, ".VTK") == 0);
-  if (_a.binary && vtk) hexcut::write_vtk(p, _d, true);
-  else hexcut::write_mesh(p, _d);
+  // check_paths() has allowed --binary with .vtk only
+  if (_a.binary) hexcut::write_vtk(_a.output, _d, true);
+  else hexcut::write_mesh(_a.output, _d);
 }
 
 // The command line picks the weights at run time.

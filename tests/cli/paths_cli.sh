@@ -14,11 +14,7 @@
 set -uo pipefail
 cut=${1:?usage: paths_cli.sh HEXCUT DATA_DIR}
 data=${2:?usage: paths_cli.sh HEXCUT DATA_DIR}
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/hexcut_paths.XXXXXX")
-trap 'rm -rf "$tmp"' EXIT
-fail=0
-ok() { echo "ok   $1"; }
-bad() { echo "FAIL $1: $2"; fail=1; }
+source "$(dirname "${BASH_SOURCE[0]}")/check_lib.sh" paths
 cp "$data/plate.vtk" "$tmp/in.vtk"
 cp "$data/cylinder.stl" "$tmp/tool.stl"
 sum_in=$(md5sum < "$tmp/in.vtk")

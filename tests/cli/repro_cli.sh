@@ -9,11 +9,9 @@ set -uo pipefail
 cut=${1:?usage: repro_cli.sh HEXCUT REPRO_DIR}
 dir=${2:?usage: repro_cli.sh HEXCUT REPRO_DIR}/inputs
 [[ -d "$dir" ]] || { echo "no $dir: skipped"; exit 77; }
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/hexcut_repro.XXXXXX")
-trap 'rm -rf "$tmp"' EXIT
+source "$(dirname "${BASH_SOURCE[0]}")/check_lib.sh" repro
 ln -s /dev/zero "$tmp/zero.stl"
 mkfifo "$tmp/fifo.stl"
-fail=0
 check() {  # mesh tool allowed-exit-codes
   local m=$1 t=$2 allowed=$3 rc lines
   timeout 60 "$cut" "$m" "$t" -o "$tmp/out.vtk" -q > /dev/null 2> "$tmp/err"; rc=$?

@@ -13,11 +13,7 @@
 set -uo pipefail
 cut=${1:?usage: validity_cli.sh HEXCUT DATA_DIR}
 data=${2:?usage: validity_cli.sh HEXCUT DATA_DIR}
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/hexcut_validity.XXXXXX")
-trap 'rm -rf "$tmp"' EXIT
-fail=0
-ok() { echo "ok   $1"; }
-bad() { echo "FAIL $1: $2"; fail=1; }
+source "$(dirname "${BASH_SOURCE[0]}")/check_lib.sh" validity
 
 # a cube 0.02 wide around the centre of one hex of the plate (12x12x6 on [0,1]^2 x [0,0.5]):
 # hex (5,5,2) spans [5/12,6/12]^2 x [2/12,3/12]

@@ -183,6 +183,14 @@ void be(std::string& _s, T _v) {
   hexcut::detail::append_be<T>(_s, _v);
 }
 
+/// The 8 corners of the unit cube as big-endian floats: the POINTS data of the hand-built
+/// binary VTK files.
+void append_unit_cube_be(std::string& _s) {
+  const float xyz[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+  for (const auto& x : xyz)
+    for (float v : x) be<float>(_s, v);
+}
+
 } // namespace
 
 TEST_SUITE("io") {
@@ -294,9 +302,7 @@ TEST_CASE("io: VTK 5.1 layout, SCALARS/VECTORS/FIELD, types and METADATA") {
 
 TEST_CASE("io: binary VTK 5.1 layout built by hand") {
   std::string s = "# vtk DataFile Version 5.1\nx\nBINARY\nDATASET UNSTRUCTURED_GRID\nPOINTS 8 float\n";
-  const float xyz[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
-  for (const auto& x : xyz)
-    for (float v : x) be<float>(s, v);
+  append_unit_cube_be(s);
   s += "\nCELLS 2 8\nOFFSETS vtktypeint64\n";
   be<int64_t>(s, 0);
   be<int64_t>(s, 8);
@@ -321,18 +327,10 @@ TEST_CASE("io: binary CELLS whose size is too small for its count never read pas
   // 2 cells but CELLS size 9: one cell's numbers, and the file ends right after them (the
   // reader used to read the second count beyond the buffer)
   std::string s = "# vtk DataFile Version 3.0\nx\nBINARY\nDATASET UNSTRUCTURED_GRID\nPOINTS 8 float\n";
-  const float xyz[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
-  for (const auto& x : xyz)
-    for (float v : x) be<float>(s, v);
+  append_unit_cube_be(s);
   s += "\nCELLS 2 9\n";
   for (int32_t i : {8, 0, 1, 2, 3, 4, 5, 6, 7}) be<int32_t>(s, i);
-  std::string p = put("io_cells_short.vtk", s);
-  try {
-    hexcut::read_vtk(p);
-    FAIL("no IoError");
-  } catch (const IoError& e) {
-    CHECK(std::string(e.what()).find("cell 1: the CELLS size 9 is used up by the 1 cell before it") != std::string::npos);
-  }
+  bad_vtk("io_cells_short.vtk", s, "byte ", "cell 1: the CELLS size 9 is used up by the 1 cell before it");
 }
 
 TEST_CASE("io: MSH 2.2 written by hand") {
