@@ -175,6 +175,57 @@ TEST_CASE("general: a box pocket in general orientation is valid; its staircase 
                              << ", SJ min " << vo.min_sj);
 }
 
+TEST_CASE("general: a rib 1.4 h thick between two pockets, at an angle to the grid, stays whole") {
+  // plate 20x20x6 of [0,1]^2 x [0,0.3] (h = 0.05); two pockets 0.15 deep leave a rib 0.07
+  // (1.4 h) thick between them, rotated 3 degrees about z: along the rib, most hex columns
+  // have a node more than 0.05 h inside a pocket, so the node rule alone cuts the rib through
+  const double h = 0.05;
+  MeshData grid = make_grid(20, 20, 6, Vec3(0, 0, 0), Vec3(1, 1, 0.3));
+  auto pocket = [&](double x0, double x1) { return hexcut_test::make_cube(Vec3(x0, -0.3, 0.15), Vec3(x1, 0.3, 0.4)); };
+  const Eigen::Matrix3d R = rot_z(3);
+  const Vec3 c(0.5, 0.5, 0);
+  ToolMesh tool = hexcut_test::to_mesh(
+      transformed(joined(pocket(-0.3, -0.035), pocket(0.035, 0.3)), R, c));
+  auto run = [&](double _thin_wall, CutReport& _r, HexMesh& _m) {
+    _m = to_mesh(grid);
+    CutOptions o;
+    o.thin_wall = _thin_wall;
+    o.throw_if_invalid = false;
+    HexCutter<> cutter(DefaultWeights{}, o);
+    _r = cutter.cut(_m, tool);
+  };
+  // points on the rib's mid-plane, half way up: inside the result iff the rib is whole
+  auto rib_points_inside = [&](HexMesh& _m) {
+    _m.update_topology();
+    CgalKernel k(build_boundary_model(_m).surface);
+    int n = 0;
+    for (int i = 0; i <= 20; ++i) n += k.inside(R * Vec3(0, -0.25 + 0.025 * i, 0.225) + c);
+    return n;
+  };
+  CutReport with, without;
+  HexMesh mw, mo;
+  run(2.0, with, mw);
+  run(0.0, without, mo);
+  std::size_t thin = 0;
+  for (const auto& st : with.stages)
+    if (st.name == "classify")
+      for (auto& [k, x] : st.counts) if (k == "thin") thin = std::size_t(x);
+  CHECK(thin > 0);
+  REQUIRE(with.valid);
+  Verdict v = judge(mw, tool);
+  CHECK(v.inverted == 0);
+  CHECK(v.inside == 0);
+  CHECK(v.open_edges == 0);
+  CHECK(v.min_sj > 0.15);  // measured 0.165
+  CHECK(rib_points_inside(mw) == 21);
+  // without the thin-wall rule the rib is cut through, or the cut fails
+  const int without_inside = without.valid ? rib_points_inside(mo) : -1;
+  CHECK(without_inside < 21);
+  MESSAGE("rib: " << thin << " hexes kept as thin wall, SJ min " << v.min_sj << ", relaxed " << with.relaxed.size()
+                  << "; without: valid " << without.valid << ", rib points inside " << without_inside << " of 21");
+  (void)h;
+}
+
 TEST_CASE("general: two holes, one after the other, 2 h apart, and two tools in one surface") {
   MeshData grid = make_grid(16, 16, 4, Vec3(0, 0, 0), Vec3(1, 1, 0.25));
   const double h = 1.0 / 16;

@@ -309,3 +309,29 @@ TEST_CASE("nages: a tool that misses") {
             cutter.report().nages_f == 0);
   CHECK(m.n_cells() == 125);
 }
+
+TEST_CASE("nages: a short spur hanging off an intersection line is pruned, a loop and a long spur are not") {
+  // a unit square loop 0-1-2-3, a spur 1-4-5 of length 0.3 and a spur 2-6 of length 2
+  std::vector<Vec3> pts = {Vec3(0, 0, 0), Vec3(1, 0, 0),   Vec3(1, 1, 0),  Vec3(0, 1, 0),
+                           Vec3(1.1, -0.1, 0), Vec3(1.2, -0.25, 0), Vec3(3, 1, 0)};
+  std::vector<std::array<int, 2>> ends = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {1, 4}, {4, 5}, {2, 6}};
+  auto adjacency = [&] {
+    std::vector<std::vector<int>> adj(pts.size());
+    for (std::size_t s = 0; s < ends.size(); ++s) { adj[ends[s][0]].push_back(int(s)); adj[ends[s][1]].push_back(int(s)); }
+    return adj;
+  };
+  auto adj = adjacency();
+  std::size_t n = 0;
+  auto dead = detail::prune_spurs(pts, ends, adj, 0.5, &n);
+  CHECK(n == 1);
+  CHECK(dead == std::vector<unsigned char>{0, 0, 0, 0, 1, 1, 0});
+  CHECK(adj[1].size() == 2);  // no longer a junction
+  CHECK(adj[2].size() == 3);  // the long spur stays: a gap the mesh can resolve is not an artefact
+  // a closed loop alone has nothing to prune
+  ends.resize(4);
+  adj = adjacency();
+  n = 0;
+  dead = detail::prune_spurs(pts, ends, adj, 10.0, &n);
+  CHECK(n == 0);
+  CHECK(std::count(dead.begin(), dead.end(), 1) == 0);
+}

@@ -17,6 +17,7 @@ struct CellDeletionResult {
   std::vector<unsigned char> remove;  ///< per cell handle: 1 = inside the tool, deleted
   std::size_t n_inside = 0;           ///< centroids inside the tool
   std::size_t n_restored = 0;         ///< inside hexes kept to keep the boundary manifold
+  std::size_t n_thin = 0;             ///< hexes kept because they hold a thin wall
   double seconds = 0.0;
 };
 
@@ -68,15 +69,28 @@ int star_components(const Mesh& _m, VertexHandle _v, Pred _pred, std::vector<Cel
 /// of inner faces only, each with at most one edge on a smooth intersection line; a boundary
 /// face on the cut would have corner quads with two edges on the line, which flatten into
 /// degenerate hexes once those edges lie on the curve.
-template <class Mesh>
-CellDeletionResult classify_cells(const Mesh& _m, const std::vector<double>& _node_depth, double _depth) {
+///
+/// `_thin(c)` (optional): whether hex c, marked by that rule, holds material the tool leaves as
+/// a wall thinner than the cells (a fin, a rib between two pockets). Such a hex is kept: where
+/// a wall is a cell or two thick and crosses the grid at an angle, no column of hexes has all
+/// its nodes within `_depth` of the wall, and the node rule would cut the wall through.
+template <class Mesh, class Thin>
+CellDeletionResult classify_cells(const Mesh& _m, const std::vector<double>& _node_depth, double _depth, Thin&& _thin) {
   auto t0 = std::chrono::steady_clock::now();
   CellDeletionResult R;
   R.remove.assign(_m.n_cells_storage(), 0);
+  std::vector<CellHandle> marked;
   for (CellHandle c : _m.cells()) {
     bool in = false;
     for (VertexHandle v : _m.cell_vertices(c)) in = in || _node_depth[v.idx()] > _depth;
-    if (in) { R.remove[c.idx()] = 1; ++R.n_inside; }
+    if (in) marked.push_back(c);
+  }
+  std::vector<unsigned char> thin(marked.size(), 0);
+  parallel_for(marked.size(), [&](std::size_t i) { thin[i] = _thin(marked[i]) ? 1 : 0; });
+  for (std::size_t i = 0; i < marked.size(); ++i) {
+    if (thin[i]) { ++R.n_thin; continue; }
+    R.remove[marked[i].idx()] = 1;
+    ++R.n_inside;
   }
   // Repair: where kept cells around a node fall into several groups, or (inside the mesh) the
   // deleted ones do, restore the smallest deleted group. Restoring only ever adds cells, so
@@ -112,6 +126,11 @@ CellDeletionResult classify_cells(const Mesh& _m, const std::vector<double>& _no
   }
   R.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return R;
+}
+
+template <class Mesh>
+CellDeletionResult classify_cells(const Mesh& _m, const std::vector<double>& _node_depth, double _depth) {
+  return classify_cells(_m, _node_depth, _depth, [](CellHandle) { return false; });
 }
 
 /// The same with `_depth_of(p)`, how far p lies inside the tool (<= 0 outside), per node.

@@ -53,6 +53,9 @@ struct CutOptions {
   bool pillow_corners = true;
   int smoothing_rings = 4;          ///< nodes within this many edges of the cut may move
   double delete_depth = 0.05;       ///< a hex goes when a node is deeper than this (x h) in the tool
+  /// ... unless its centre lies in a wall between two tool faces closer than this (x h): a wall
+  /// 2 h thick always holds a full column of hexes, a thinner one at an angle may not (0: off).
+  double thin_wall = 2.0;
   double active_distance = 2.5;     ///< input nodes farther than this (x h) from the tool keep their coordinates
   SmoothingOptions smoothing;
   RelaxOptions relax;               ///< the validity-first steps after smoothing (Relaxation.hh)
@@ -224,7 +227,8 @@ const CutReport& HexCutterT<Mesh, Traits>::cut(Mesh& _m, const ToolMesh& _tool) 
     report_.nages_il = nages_.count(NagesKind::il);
     report_.nages_f = nages_.count(NagesKind::f);
     st.counts = {{"gp", double(report_.nages_gp)}, {"ip", double(report_.nages_ip)}, {"ge", double(report_.nages_ge)},
-                 {"il", double(report_.nages_il)}, {"f", double(report_.nages_f)}, {"gaps_closed", double(nages_.gaps_closed)}};
+                 {"il", double(report_.nages_il)}, {"f", double(report_.nages_f)}, {"gaps_closed", double(nages_.gaps_closed)},
+                 {"spurs_pruned", double(nages_.spurs_pruned)}};
     double dev = 0;
     for (const auto& e : nages_.edges) dev = std::max(dev, e.spline_deviation);
     st.counts.emplace_back("spline_max_deviation_h", bm.h > 0 ? dev / bm.h : 0.0);
@@ -287,8 +291,22 @@ const CutReport& HexCutterT<Mesh, Traits>::cut(Mesh& _m, const ToolMesh& _tool) 
         if (in) depth[v] = tk->within(p, opt_.delete_depth * bm.h) ? 0.0 : std::numeric_limits<double>::infinity();
       }
     });
-    auto r = classify_cells(_m, depth, opt_.delete_depth * bm.h);
-    st.counts = {{"inside", double(r.n_inside)}, {"restored", double(r.n_restored)}};
+    // A marked hex whose centre lies in material between two tool faces less than
+    // thin_wall x h apart holds a thin wall (measured along the normal at the nearest tool
+    // point, from the centre to the tool on the far side): it stays.
+    const double wall = opt_.thin_wall * bm.h;
+    auto thin = [&](CellHandle c) {
+      const Vec3 g = _m.cell_centroid(c);
+      if (tk->inside(g)) return false;
+      const auto near = tk->closest(g);
+      const Vec3 d = g - near.point;
+      const double l = d.norm();
+      if (!(l > 1e-9 * bm.h) || l >= wall) return false;
+      return tk->do_intersect_segment(g, g + (wall - l) / l * d);
+    };
+    auto r = opt_.thin_wall > 0 ? classify_cells(_m, depth, opt_.delete_depth * bm.h, thin)
+                                : classify_cells(_m, depth, opt_.delete_depth * bm.h);
+    st.counts = {{"inside", double(r.n_inside)}, {"restored", double(r.n_restored)}, {"thin", double(r.n_thin)}};
     return r;
   });
   std::size_t n_removed = 0;

@@ -13,6 +13,8 @@
 #include <hexcut/Cut/BoundaryModel.hh>
 #include <hexcut/Cut/Curve.hh>
 #include <hexcut/Tool/FeatureGraph.hh>
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <map>
@@ -59,6 +61,7 @@ struct Nages {
   std::vector<NagesFace> faces;
   std::vector<int> excluded_patches;  ///< tool patches lying on the mesh boundary
   std::size_t gaps_closed = 0;        ///< dangling intersection-line ends joined
+  std::size_t spurs_pruned = 0;       ///< short dangling pieces removed from intersection lines
   double seconds = 0.0;
   std::size_t count(NagesKind k) const {
     std::size_t n = 0;
@@ -111,6 +114,38 @@ inline double point_segment_distance(const Vec3& p, const Vec3& a, const Vec3& b
   return (a + t * d - p).norm();
 }
 
+/// Removes the spurs of a line graph: chains that hang from a vertex of degree >= 3 and end
+/// in a vertex of degree 1 within `_max_len`. `_adj` (segments per vertex) is updated; returns
+/// the per-segment "removed" flags and adds the number of spurs to `*_count`.
+inline std::vector<unsigned char> prune_spurs(const std::vector<Vec3>& _pts, const std::vector<std::array<int, 2>>& _ends,
+                                              std::vector<std::vector<int>>& _adj, double _max_len, std::size_t* _count) {
+  std::vector<unsigned char> dead(_ends.size(), 0);
+  for (bool pruned = true; pruned;) {
+    pruned = false;
+    for (std::size_t v0 = 0; v0 < _pts.size(); ++v0) {
+      if (_adj[v0].size() != 1) continue;
+      std::vector<int> chain;
+      double len = 0;
+      int v = int(v0), s = _adj[v0][0];
+      while (true) {
+        chain.push_back(s);
+        const int w = _ends[s][0] == v ? _ends[s][1] : _ends[s][0];
+        len += (_pts[w] - _pts[v]).norm();
+        v = w;
+        if (len > _max_len || _adj[v].size() != 2) break;
+        s = _adj[v][0] == s ? _adj[v][1] : _adj[v][0];
+      }
+      if (len > _max_len || _adj[v].size() < 3) continue;
+      for (int t : chain) {
+        dead[t] = 1;
+        for (int e : _ends[t]) _adj[e].erase(std::find(_adj[e].begin(), _adj[e].end(), t));
+      }
+      if (_count) ++*_count;
+      pruned = true;
+    }
+  }
+  return dead;
+}
 }  // namespace detail
 
 /// Computes the NAGES. `_tool_kernel` answers queries on the tool (patches set from `_fg`),
@@ -228,6 +263,13 @@ Nages compute_nages(const Mesh& _m, const BoundaryModelT<Mesh>& _bm, const ToolM
       ++N.gaps_closed;
     }
   }
+  // What still dangles after the joining is a spur: a short piece hanging off a line (two
+  // gaps in one degenerate spot, joined pairwise, can leave one). On closed surfaces no line
+  // ends, so a spur shorter than the mesh can resolve goes; kept, it would make a false
+  // junction and a curve of its own, matched by a path that is not there.
+  std::vector<std::array<int, 2>> seg_ends(segs.size());
+  for (std::size_t s = 0; s < segs.size(); ++s) seg_ends[s] = {segs[s].a, segs[s].b};
+  const std::vector<unsigned char> seg_dead = detail::prune_spurs(wp, seg_ends, adj, _gap_close * h, &N.spurs_pruned);
   auto label_of = [&](int s) { return std::make_pair(segs[s].tool_patch, segs[s].mesh_patch); };
   std::vector<unsigned char> junction(wp.size(), 0);
   std::vector<int> junction_curve(wp.size(), -1);
@@ -238,7 +280,7 @@ Nages compute_nages(const Mesh& _m, const BoundaryModelT<Mesh>& _bm, const ToolM
     if (mc != -1 && adj[v].size() == 2 && segs[adj[v][0]].mesh_patch != segs[adj[v][1]].mesh_patch) j = true;
     if (j) { junction[v] = 1; junction_curve[v] = mc >= 0 ? mc : -1; }
   }
-  std::vector<unsigned char> seg_used(segs.size(), 0);
+  std::vector<unsigned char> seg_used(seg_dead);
   auto junction_point = [&](int v) {
     NagesPoint np;
     np.p = wp[v];
