@@ -27,6 +27,7 @@ struct Args {
   bool binary = false, quiet = false;
   int sweeps = -1;
   double delete_depth = -1;
+  double thin_wall = -1;
 };
 
 const char* const help_text =
@@ -49,6 +50,8 @@ const char* const help_text =
     "  --no-pillow-corners  no extra pillows where a boundary quad has 3 nodes on one curve\n"
     "  --smooth-sweeps N    at most N smoothing sweeps (default: until settled)\n"
     "  --delete-depth D     a hex goes when a node lies deeper than D h in a tool (default 0.05)\n"
+    "  --thin-wall W        ... but stays when its centre lies in a wall thinner than W h between\n"
+    "                       two tool faces (default 2; 0 turns it off)\n"
     "  --no-relax           no validity fallback (the report then shows the first result)\n"
     "  --keep-invalid       write OUTPUT even when no valid mesh was reached, the bad hexes\n"
     "                       flagged in the cell array hexcut_invalid (still exit 3)\n"
@@ -99,6 +102,7 @@ Args parse(int argc, char** argv) {
       else usage_error("--pillow takes auto, always or never, got '" + m + "'");
     } else if (s == "--smooth-sweeps") a.sweeps = int(number("--smooth-sweeps", value()));
     else if (s == "--delete-depth") a.delete_depth = number("--delete-depth", value());
+    else if (s == "--thin-wall") a.thin_wall = number("--thin-wall", value());
     else if (s == "--binary") a.binary = true;
     else if (s == "--quiet" || s == "-q") a.quiet = true;
     else if (s == "-h" || s == "--help") {
@@ -222,6 +226,7 @@ int main(int argc, char** argv) {
     if (std::getenv("HEXCUT_DEBUG")) opt.on_debug = [](const std::string& s) { std::fprintf(stderr, "%s\n", s.c_str()); };
     if (args.sweeps >= 0) opt.smoothing.max_sweeps = args.sweeps;
     if (args.delete_depth >= 0) opt.delete_depth = args.delete_depth;
+    if (args.thin_wall >= 0) opt.thin_wall = args.thin_wall;
     if (!args.quiet && mesh.n_cells() >= 50000)
       opt.on_stage = [](const std::string& s) { std::fprintf(stderr, "hexcut: %s...\n", s.c_str()); };
     // several tools: one cut after the other, each on the result of the one before
