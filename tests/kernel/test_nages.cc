@@ -335,3 +335,39 @@ TEST_CASE("nages: a short spur hanging off an intersection line is pruned, a loo
   CHECK(n == 0);
   CHECK(std::count(dead.begin(), dead.end(), 1) == 0);
 }
+
+TEST_CASE("nages: two points found for one place are merged; the exact one and the edges' ends stay") {
+  // an il junction (point 0) found 0.006 apart from where a tool edge (ge) pierces the
+  // boundary (point 1), with a stub edge between them; point 2 is 0.2 away and stays
+  Nages N;
+  auto pt = [&](const Vec3& p) { NagesPoint q; q.p = p; q.kind = NagesKind::ip; N.points.push_back(q); };
+  pt(Vec3(0.5, 0.5, 0.0));
+  pt(Vec3(0.506, 0.5, 0.0));
+  pt(Vec3(0.7, 0.5, 0.0));
+  auto edge = [&](NagesKind k, int a, int b, std::vector<Vec3> poly) {
+    NagesEdge e;
+    e.kind = k;
+    e.p0 = a;
+    e.p1 = b;
+    e.curve = Curve(std::move(poly), false);
+    N.edges.push_back(std::move(e));
+  };
+  edge(NagesKind::il, 0, 2, {Vec3(0.5, 0.5, 0), Vec3(0.7, 0.5, 0)});
+  edge(NagesKind::il, 2, 0, {Vec3(0.7, 0.5, 0), Vec3(0.6, 0.8, 0), Vec3(0.5, 0.5, 0)});
+  edge(NagesKind::ge, 1, -1, {Vec3(0.506, 0.5, 0), Vec3(0.5, 0.5, 0.3)});
+  edge(NagesKind::il, 0, 1, {Vec3(0.5, 0.5, 0), Vec3(0.506, 0.5, 0)});  // the stub
+  detail::merge_near_points(N, 0.05);
+  REQUIRE(N.points.size() == 2);
+  CHECK(N.points_merged == 1);
+  CHECK(N.points[0].p.x() == doctest::Approx(0.506));  // the ge's end: the exact crossing
+  CHECK(N.points[1].p.x() == doctest::Approx(0.7));
+  REQUIRE(N.edges.size() == 3);  // the stub is gone
+  CHECK(N.edges[0].p0 == 0);
+  CHECK(N.edges[0].p1 == 1);
+  CHECK(N.edges[1].p1 == 0);
+  CHECK(N.edges[2].p0 == 0);
+  // nothing within the distance: nothing changes
+  detail::merge_near_points(N, 0.05);
+  CHECK(N.points.size() == 2);
+  CHECK(N.edges.size() == 3);
+}

@@ -45,6 +45,9 @@ struct CutOptions {
   /// Intersection lines are closed loops; dangling ends nearer than this (x h) are numerical
   /// gaps and get joined (half a cell: the mesh cannot resolve a shorter piece anyway).
   double nages_gap_close = 0.5;
+  /// NAGES points nearer than this (x h) are one point: a point is exact within 0.05 h, so two
+  /// that near cannot be told apart, and matched apart they would squeeze a hex between them.
+  double nages_point_merge = 0.05;
   PillowMode pillow = PillowMode::Auto;
   /// Auto: no pillow layer when matching alone leaves every kept hex at the cut at least this
   /// good (and none inverted); the layer's own hexes would only lower the minimum there.
@@ -220,7 +223,7 @@ const CutReport& HexCutterT<Mesh, Traits>::cut(Mesh& _m, const ToolMesh& _tool) 
 
   // ---- stage 1: NAGES ----
   timed("nages", [&](StageReport& st) {
-    nages_ = compute_nages(_m, bm, _tool, fg, *tk, *bk, opt_.nages_gap_close);
+    nages_ = compute_nages(_m, bm, _tool, fg, *tk, *bk, opt_.nages_gap_close, opt_.nages_point_merge);
     report_.nages_gp = nages_.count(NagesKind::gp);
     report_.nages_ip = nages_.count(NagesKind::ip);
     report_.nages_ge = nages_.count(NagesKind::ge);
@@ -228,7 +231,7 @@ const CutReport& HexCutterT<Mesh, Traits>::cut(Mesh& _m, const ToolMesh& _tool) 
     report_.nages_f = nages_.count(NagesKind::f);
     st.counts = {{"gp", double(report_.nages_gp)}, {"ip", double(report_.nages_ip)}, {"ge", double(report_.nages_ge)},
                  {"il", double(report_.nages_il)}, {"f", double(report_.nages_f)}, {"gaps_closed", double(nages_.gaps_closed)},
-                 {"spurs_pruned", double(nages_.spurs_pruned)}};
+                 {"spurs_pruned", double(nages_.spurs_pruned)}, {"points_merged", double(nages_.points_merged)}};
     double dev = 0;
     for (const auto& e : nages_.edges) dev = std::max(dev, e.spline_deviation);
     st.counts.emplace_back("spline_max_deviation_h", bm.h > 0 ? dev / bm.h : 0.0);

@@ -62,6 +62,7 @@ struct Nages {
   std::vector<int> excluded_patches;  ///< tool patches lying on the mesh boundary
   std::size_t gaps_closed = 0;        ///< dangling intersection-line ends joined
   std::size_t spurs_pruned = 0;       ///< short dangling pieces removed from intersection lines
+  std::size_t points_merged = 0;      ///< points found twice for one place (merge_near_points)
   double seconds = 0.0;
   std::size_t count(NagesKind k) const {
     std::size_t n = 0;
@@ -148,12 +149,65 @@ inline std::vector<unsigned char> prune_spurs(const std::vector<Vec3>& _pts, con
 }
 }  // namespace detail
 
+namespace detail {
+/// One point where two were found for one place: the junction of two intersection lines is
+/// found at a vertex of their polylines where the tool patch changes, while the tool edge that
+/// makes it crosses the boundary at an exact point a little away (a thousandth of h, or a
+/// hundredth at a steep angle). Points nearer than `_dist` are merged (a tool corner wins,
+/// then the end of a tool edge, the exact one), edge ends follow, and an open edge left
+/// between one point and itself shorter than 2 `_dist` goes.
+inline void merge_near_points(Nages& _N, double _dist) {
+  const int n = int(_N.points.size());
+  if (n < 2 || !(_dist > 0)) return;
+  std::vector<int> rank(n, 0);  // 2 gp, 1 end of a ge, 0 else
+  for (int i = 0; i < n; ++i) rank[i] = _N.points[i].kind == NagesKind::gp ? 2 : 0;
+  for (const auto& e : _N.edges)
+    if (e.kind == NagesKind::ge)
+      for (int p : {e.p0, e.p1}) if (p >= 0 && rank[p] == 0) rank[p] = 1;
+  std::vector<int> rep(n);
+  for (int i = 0; i < n; ++i) rep[i] = i;
+  auto find = [&](int i) { while (rep[i] != i) i = rep[i] = rep[rep[i]]; return i; };
+  bool any = false;
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j) {
+      if ((_N.points[i].p - _N.points[j].p).norm() > _dist) continue;
+      int a = find(i), b = find(j);
+      if (a == b) continue;
+      if (rank[b] > rank[a] || (rank[b] == rank[a] && b < a)) std::swap(a, b);
+      rep[b] = a;
+      any = true;
+    }
+  if (!any) return;
+  std::vector<int> index(n, -1);
+  std::vector<NagesPoint> kept;
+  for (int i = 0; i < n; ++i)
+    if (find(i) == i) { index[i] = int(kept.size()); kept.push_back(_N.points[i]); }
+  for (int i = 0; i < n; ++i) {
+    if (find(i) == i) continue;
+    auto& k = kept[index[find(i)]];
+    if (k.mesh_curve < 0) k.mesh_curve = _N.points[i].mesh_curve;
+    ++_N.points_merged;
+  }
+  std::vector<NagesEdge> edges;
+  for (auto& e : _N.edges) {
+    if (e.p0 >= 0) e.p0 = index[find(e.p0)];
+    if (e.p1 >= 0) e.p1 = index[find(e.p1)];
+    if (!e.curve.closed() && e.p0 >= 0 && e.p0 == e.p1 && e.curve.length() < 2 * _dist) continue;
+    edges.push_back(std::move(e));
+  }
+  _N.points.swap(kept);
+  _N.edges.swap(edges);
+}
+}  // namespace detail
+
 /// Computes the NAGES. `_tool_kernel` answers queries on the tool (patches set from `_fg`),
 /// `_mesh_kernel` on the mesh boundary surface `_bm.surface`. `_gap_close` (x h): dangling
-/// ends of intersection lines closer than this are joined (see below).
+/// ends of intersection lines closer than this are joined (see below). `_point_merge` (x h):
+/// points nearer than this are one (the tolerance an exact point is held to).
 template <class Mesh, class ToolKernel, class MeshKernel>
 Nages compute_nages(const Mesh& _m, const BoundaryModelT<Mesh>& _bm, const ToolMesh& _tool, const FeatureGraph& _fg,
-                    const ToolKernel& _tool_kernel, const MeshKernel& _mesh_kernel, double _gap_close = 0.5) {
+                    const ToolKernel& _tool_kernel, const MeshKernel& _mesh_kernel, double _gap_close = 0.5,
+                    double _point_merge = 0.05) {
   auto t0 = std::chrono::steady_clock::now();
   Nages N;
   const double h = _bm.h;
@@ -424,6 +478,7 @@ Nages compute_nages(const Mesh& _m, const BoundaryModelT<Mesh>& _bm, const ToolM
     }
     N.faces.push_back(NagesFace{p, patch_faces[p]});
   }
+  detail::merge_near_points(N, _point_merge * h);
   // every edge as an interpolating B-spline
   for (auto& e : N.edges) {
     if (e.curve.length() <= 0) continue;
