@@ -305,3 +305,44 @@ TEST_CASE("general: inverted input hexes are reported") {
   CHECK(r.quality_in.inverted == 1);
   CHECK(r.notice.find("1 input hexes are inverted") != std::string::npos);
 }
+
+TEST_CASE("smoothing: untangle() repairs a tangle that trades between hexes") {
+  // a 4x4x4 grid of the unit cube, boundary nodes fixed, the 27 inner nodes free; two
+  // neighbouring inner nodes swapped, so every hex around them is inverted or twisted
+  HexMesh m = to_mesh(make_grid(4, 4, 4));
+  auto bm = build_boundary_model(m);
+  ToolMesh far_tool = hexcut_test::to_mesh(hexcut_test::make_cube(Vec3(5, 5, 5), Vec3(6, 6, 6)));
+  CgalKernel tk(far_tool), bk(bm.surface);
+  Nages none;
+  std::vector<NodeConstraint> c(m.n_vertices());
+  for (VertexHandle v : m.vertices())
+    if (m.is_boundary(v)) c[v.idx()] = NodeConstraint{NodeConstraint::Fixed, -1, 0};
+  std::vector<unsigned char> active(m.n_vertices(), 1);
+  auto node_at = [&](const Vec3& p) {
+    for (VertexHandle v : m.vertices()) if ((m.point(v) - p).norm() < 1e-9) return v;
+    return VertexHandle();
+  };
+  VertexHandle a = node_at(Vec3(0.25, 0.5, 0.5)), b = node_at(Vec3(0.5, 0.5, 0.5));
+  REQUIRE(a.is_valid());
+  REQUIRE(b.is_valid());
+  m.set_point(a, Vec3(0.5, 0.5, 0.5));
+  m.set_point(b, Vec3(0.25, 0.5, 0.5));
+  auto worst_corner = [&] {
+    double w = 1;
+    std::array<double, 9> q;
+    for (CellHandle h : m.cells()) {
+      ScaledJacobian::corner_values(m.cell_points(h), q);
+      for (double x : q) w = std::min(w, x > 1e29 ? -1.0 : x);
+    }
+    return w;
+  };
+  REQUIRE(worst_corner() < 0);
+  ConstrainedSmootherT<HexMesh, CgalKernel, CgalKernel> sm(m, bm, none, tk, bk, c, active);
+  SmoothingOptions so;
+  const std::size_t moves = sm.untangle(so, 0.2, 100);
+  CHECK(moves > 0);
+  // every corner of every hex at least the target: the penalty is zero
+  CHECK(worst_corner() >= 0.2);
+  for (VertexHandle v : m.vertices())
+    if (m.is_boundary(v)) CHECK(c[v.idx()].kind == NodeConstraint::Fixed);
+}

@@ -519,10 +519,38 @@ const CutReport& HexCutterT<Mesh, Traits>::cut(Mesh& _m, const ToolMesh& _tool) 
 
   // ---- stage 5: constrained smoothing of the changed region ----
   timed("smooth", [&](StageReport& st) {
-    ConstrainedSmootherT<Mesh, Kernel, Kernel, Quality> sm(_m, bm, nages_, *tk, *bk, P.constraint, P.active);
-    auto r = sm.run(opt_.smoothing);
-    st.counts = {{"active_nodes", double(r.n_active)}, {"sweeps", double(r.sweeps)}, {"moves", double(r.moves)},
-                 {"min_before", r.min_before}, {"min_after", r.min_after}};
+    // Two strategies from the same start, the better result kept (fewer unusable hexes, then
+    // the higher minimum): max-min moves alone, which keep every valid hex valid but stall
+    // where an inverted hex needs a neighbour to give a little; and untangling first (a move
+    // may trade one hex for two), then the max-min moves. Neither is better on every cut.
+    const std::vector<Vec3> start_points = _m.points();
+    const std::vector<NodeConstraint> start_constraint = P.constraint;
+    auto smooth_with = [&](bool _untangle_first, std::size_t& _untangled) {
+      ConstrainedSmootherT<Mesh, Kernel, Kernel, Quality> sm(_m, bm, nages_, *tk, *bk, P.constraint, P.active);
+      _untangled = _untangle_first ? sm.untangle(opt_.smoothing, opt_.smoothing.untangle_target, opt_.smoothing.untangle_sweeps) : 0;
+      return sm.run(opt_.smoothing);
+    };
+    std::size_t untangled = 0;
+    auto r = smooth_with(false, untangled);
+    if (opt_.smoothing.untangle_sweeps > 0) {
+      const QualityStats plain = cells_quality(_m, region);
+      const std::vector<Vec3> plain_points = _m.points();
+      std::vector<NodeConstraint> plain_constraint = P.constraint;
+      for (VertexHandle v : _m.vertices()) _m.set_point(v, start_points[v.idx()]);
+      P.constraint = start_constraint;
+      std::size_t u = 0;
+      auto r2 = smooth_with(true, u);
+      const QualityStats other = cells_quality(_m, region);
+      const bool better = other.inverted < plain.inverted || (other.inverted == plain.inverted && other.min > plain.min);
+      st.counts.emplace_back("untangle_first", better ? 1.0 : 0.0);
+      if (better) { r = r2; untangled = u; }
+      else {
+        for (VertexHandle v : _m.vertices()) _m.set_point(v, plain_points[v.idx()]);
+        P.constraint.swap(plain_constraint);
+      }
+    }
+    st.counts.insert(st.counts.end(), {{"active_nodes", double(r.n_active)}, {"sweeps", double(r.sweeps)}, {"moves", double(r.moves)},
+                                       {"untangle_moves", double(untangled)}, {"min_before", r.min_before}, {"min_after", r.min_after}});
     st.has_quality = true;
     st.quality_of = "hexes of the changed region";
     st.quality = cells_quality(_m, region);

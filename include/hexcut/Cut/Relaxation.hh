@@ -30,6 +30,9 @@ struct RelaxOptions {
   /// unmatching one: 0.2 is the paper's line between bad and acceptable elements.
   double acceptable_sj = 0.2;
   bool enabled = true;
+  /// Sweeps of the untangling descent (ConstrainedSmootherT::untangle) before each step's
+  /// smoothing, on the corner values below acceptable_sj (0: none).
+  int untangle_sweeps = 30;
 };
 
 template <class Mesh, class ToolKernel, class BKernel, class Quality = ScaledJacobian>
@@ -114,6 +117,7 @@ public:
       SmoothingOptions so = _so;
       so.target_min = 1.0;  // optimise every local node, not only those below the usual target
       so.strict_validity = true;  // see twisted hexes too
+      if (_o.untangle_sweeps > 0) sm.untangle(so, _o.acceptable_sj, _o.untangle_sweeps);
       sm.run(so);
       _check = check_result(m_, tk_, _region, _o.acceptable_sj);
     }

@@ -31,6 +31,9 @@ struct SmoothingOptions {
   /// Judge hexes also by det J sampled inside them (slower; the validity fallback uses it on
   /// the few hexes it repairs, where a twisted hex must be seen).
   bool strict_validity = false;
+  /// Before the max-min moves: sweeps of untangle() on corner values below untangle_target.
+  int untangle_sweeps = 30;
+  double untangle_target = 0.2;
 };
 
 struct SmoothingResult {
@@ -206,6 +209,85 @@ public:
     R.min_after = region_stats().min;
     R.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return R;
+  }
+
+  /// Untangling: Gauss-Seidel descent on the sum, over the active nodes' hexes and their eight
+  /// corners, of max(0, _tau - det J / l^3)^2 (l: the hex's mean edge length). A move is kept when that sum drops, even if one
+  /// hex gets worse for it: the max-min moves of run() cannot trade one hex for two, and stall
+  /// where an inverted hex can only be repaired by a neighbour giving a little (a pillow layer
+  /// inserted flat between two constrained rows). Returns the number of moves.
+  std::size_t untangle(const SmoothingOptions& _o, double _tau, int _sweeps) {
+    std::vector<int> nodes;
+    for (VertexHandle v : m_.vertices())
+      if (active_[v.idx()] && c_[v.idx()].kind != NodeConstraint::Fixed && !m_.vertex_cells(v).empty()) nodes.push_back(v.idx());
+    hint_face_.assign(m_.n_vertices(), -1);
+    start_ = m_.points();
+    max_travel_sq_ = std::pow(_o.max_travel * bm_.h, 2);
+    // per corner det J over the cube of the hex's mean edge length: unlike the scaled
+    // Jacobian it does not saturate at -1 deep in a tangle, so the descent has a slope there
+    auto penalty = [&](VertexHandle _v) {
+      double e = 0;
+      for (CellHandle c : m_.vertex_cells(_v)) {
+        const auto p = m_.cell_points(c);
+        std::array<double, 8> det;
+        double len = 0;
+        for (int i = 0; i < 8; ++i) {
+          const int* k = detail::sj_corner[i];
+          const Vec3 a = p[k[1]] - p[k[0]], b = p[k[2]] - p[k[0]], d = p[k[3]] - p[k[0]];
+          det[i] = a.dot(b.cross(d));
+          len += a.norm() + b.norm() + d.norm();
+        }
+        len /= 24.0;
+        const double l3 = len * len * len;
+        if (!(l3 > 0)) { e += 1.0 + _tau * _tau; continue; }
+        for (double x : det) {
+          const double g = _tau - x / l3;
+          if (g > 0) e += g * g;
+        }
+      }
+      return e;
+    };
+    std::size_t moves = 0;
+    for (int sweep = 0; sweep < _sweeps; ++sweep) {
+      std::size_t moved = 0;
+      for (int v : nodes) {
+        VertexHandle vh(v);
+        const double e0 = penalty(vh);
+        if (!(e0 > 0)) continue;
+        const Vec3 x = m_.point(vh);
+        double len = 0;
+        int k = 0;
+        for (EdgeHandle e : m_.vertex_edges(vh)) { len += (m_.point(m_.edge_other(e, vh)) - x).norm(); ++k; }
+        if (k == 0) continue;
+        len /= k;
+        const double eps = 1e-3 * len;
+        Vec3 g;
+        for (int d = 0; d < 3; ++d) {
+          Vec3 dx = Vec3::Zero();
+          dx[d] = eps;
+          m_.set_point(vh, x + dx);
+          const double ep = penalty(vh);
+          m_.set_point(vh, x - dx);
+          const double em = penalty(vh);
+          g[d] = (ep - em) / (2 * eps);
+        }
+        m_.set_point(vh, x);
+        const double gn = g.norm();
+        if (!(gn > 0) || !std::isfinite(gn)) continue;
+        for (double a : {0.3, 0.1, 0.03, 0.01}) {
+          NodeConstraint c = c_[v];
+          int face = -1;
+          Vec3 p = project(v, x - (a * len / gn) * g, c, &face);
+          if (!p.allFinite() || (p - start_[v]).squaredNorm() > max_travel_sq_) continue;
+          m_.set_point(vh, p);
+          if (penalty(vh) < e0 - 1e-12) { c_[v] = c; hint_face_[v] = face; ++moved; break; }
+          m_.set_point(vh, x);
+        }
+      }
+      moves += moved;
+      if (moved == 0) break;
+    }
+    return moves;
   }
 
 private:
