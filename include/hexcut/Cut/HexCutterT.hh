@@ -519,8 +519,8 @@ const CutReport& HexCutterT<Mesh, Traits>::cut(Mesh& _m, const ToolMesh& _tool) 
 
   // ---- stage 5: constrained smoothing of the changed region ----
   timed("smooth", [&](StageReport& st) {
-    // Two strategies from the same start, the better result kept (fewer unusable hexes, then
-    // the higher minimum): max-min moves alone, which keep every valid hex valid but stall
+    // Two strategies from the same start, the better result kept (fewer hexes inverted,
+    // twisted or inside the tool, then the higher minimum): max-min moves alone, which keep every valid hex valid but stall
     // where an inverted hex needs a neighbour to give a little; and untangling first (a move
     // may trade one hex for two), then the max-min moves. Neither is better on every cut.
     const std::vector<Vec3> start_points = _m.points();
@@ -533,15 +533,17 @@ const CutReport& HexCutterT<Mesh, Traits>::cut(Mesh& _m, const ToolMesh& _tool) 
     std::size_t untangled = 0;
     auto r = smooth_with(false, untangled);
     if (opt_.smoothing.untangle_sweeps > 0) {
-      const QualityStats plain = cells_quality(_m, region);
+      // judged as the result is: hexes inverted, twisted or inside the tool, then the minimum
+      auto score = [&] { return std::make_pair(check_result(_m, *tk, region).bad_cells().size(), cells_quality(_m, region).min); };
+      const auto plain = score();
       const std::vector<Vec3> plain_points = _m.points();
       std::vector<NodeConstraint> plain_constraint = P.constraint;
       for (VertexHandle v : _m.vertices()) _m.set_point(v, start_points[v.idx()]);
       P.constraint = start_constraint;
       std::size_t u = 0;
       auto r2 = smooth_with(true, u);
-      const QualityStats other = cells_quality(_m, region);
-      const bool better = other.inverted < plain.inverted || (other.inverted == plain.inverted && other.min > plain.min);
+      const auto other = score();
+      const bool better = other.first < plain.first || (other.first == plain.first && other.second > plain.second);
       st.counts.emplace_back("untangle_first", better ? 1.0 : 0.0);
       if (better) { r = r2; untangled = u; }
       else {

@@ -113,13 +113,27 @@ public:
         if (local[v])
           for (CellHandle c : m_.vertex_cells(VertexHandle(int(v))))
             if (!seen[c.idx()]) { seen[c.idx()] = 1; _region.push_back(c); }
-      ConstrainedSmootherT<Mesh, ToolKernel, BKernel, Quality> sm(m_, bm_, N_, tk_, bk_, c_, local);
       SmoothingOptions so = _so;
       so.target_min = 1.0;  // optimise every local node, not only those below the usual target
       so.strict_validity = true;  // see twisted hexes too
-      if (_o.untangle_sweeps > 0) sm.untangle(so, _o.acceptable_sj, _o.untangle_sweeps);
-      sm.run(so);
-      _check = check_result(m_, tk_, _region, _o.acceptable_sj);
+      // untangle first (it may trade one hex for two), and if that leaves more hexes unusable
+      // than the step found, the step again from the same start with max-min moves only,
+      // which never make a valid hex invalid
+      const std::size_t bad_before = _check.bad_cells().size();
+      const std::vector<Vec3> start_points = m_.points();
+      const std::vector<NodeConstraint> start_constraint = c_;
+      auto smooth = [&](bool _untangle) {
+        ConstrainedSmootherT<Mesh, ToolKernel, BKernel, Quality> sm(m_, bm_, N_, tk_, bk_, c_, local);
+        if (_untangle) sm.untangle(so, _o.acceptable_sj, _o.untangle_sweeps);
+        sm.run(so);
+        return check_result(m_, tk_, _region, _o.acceptable_sj);
+      };
+      _check = smooth(_o.untangle_sweeps > 0);
+      if (_o.untangle_sweeps > 0 && _check.bad_cells().size() > bad_before) {
+        for (VertexHandle v : m_.vertices()) m_.set_point(v, start_points[v.idx()]);
+        c_ = start_constraint;
+        _check = smooth(false);
+      }
     }
     return _check;
   }
