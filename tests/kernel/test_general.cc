@@ -31,6 +31,15 @@ Eigen::Matrix3d rot_z(double _deg) {
   return Eigen::AngleAxisd(_deg * M_PI / 180.0, Vec3::UnitZ()).toRotationMatrix();
 }
 
+/// A count of one stage in the report (0 when the stage or the count is not there).
+std::size_t stage_count(const CutReport& _r, const std::string& _stage, const std::string& _key) {
+  for (const auto& st : _r.stages)
+    if (st.name == _stage)
+      for (const auto& [k, x] : st.counts)
+        if (k == _key) return std::size_t(x);
+  return 0;
+}
+
 /// The evaluator's verdict, recomputed independently of the report: no hex with scaled
 /// Jacobian <= 0, none with its centroid in the tool, a closed manifold boundary.
 struct Verdict {
@@ -155,10 +164,7 @@ TEST_CASE("general: a box pocket in general orientation is valid; its staircase 
   run(true, with, vw);
   run(false, without, vo);
   // the staircase of a rotated edge has quads with three nodes on the curve; they are found
-  std::size_t shrink = 0;
-  for (const auto& st : with.stages)
-    if (st.name == "pillow_corners")
-      for (auto& [k, x] : st.counts) if (k == "shrink_hexes") shrink = std::size_t(x);
+  const std::size_t shrink = stage_count(with, "pillow_corners", "shrink_hexes");
   CHECK(shrink > 0);
   REQUIRE(with.valid);
   CHECK(vw.inverted == 0);
@@ -206,10 +212,7 @@ TEST_CASE("general: a rib 1.4 h thick between two pockets, at an angle to the gr
   HexMesh mw, mo;
   run(2.0, with, mw);
   run(0.0, without, mo);
-  std::size_t thin = 0;
-  for (const auto& st : with.stages)
-    if (st.name == "classify")
-      for (auto& [k, x] : st.counts) if (k == "thin") thin = std::size_t(x);
+  const std::size_t thin = stage_count(with, "classify", "thin");
   CHECK(thin > 0);
   REQUIRE(with.valid);
   Verdict v = judge(mw, tool);

@@ -299,6 +299,7 @@ const CutReport& HexCutterT<Mesh, Traits>::cut(Mesh& _m, const ToolMesh& _tool) 
     // point, from the centre to the tool on the far side): it stays.
     const double wall = opt_.thin_wall * bm.h;
     auto thin = [&](CellHandle c) {
+      if (!(wall > 0)) return false;
       const Vec3 g = _m.cell_centroid(c);
       if (tk->inside(g)) return false;
       const auto near = tk->closest(g);
@@ -307,8 +308,7 @@ const CutReport& HexCutterT<Mesh, Traits>::cut(Mesh& _m, const ToolMesh& _tool) 
       if (!(l > 1e-9 * bm.h) || l >= wall) return false;
       return tk->do_intersect_segment(g, g + (wall - l) / l * d);
     };
-    auto r = opt_.thin_wall > 0 ? classify_cells(_m, depth, opt_.delete_depth * bm.h, thin)
-                                : classify_cells(_m, depth, opt_.delete_depth * bm.h);
+    auto r = classify_cells(_m, depth, opt_.delete_depth * bm.h, thin);
     st.counts = {{"inside", double(r.n_inside)}, {"restored", double(r.n_restored)}, {"thin", double(r.n_thin)}};
     return r;
   });
@@ -520,9 +520,10 @@ const CutReport& HexCutterT<Mesh, Traits>::cut(Mesh& _m, const ToolMesh& _tool) 
   // ---- stage 5: constrained smoothing of the changed region ----
   timed("smooth", [&](StageReport& st) {
     // Two strategies from the same start, the better result kept (fewer hexes inverted,
-    // twisted or inside the tool, then the higher minimum): max-min moves alone, which keep every valid hex valid but stall
-    // where an inverted hex needs a neighbour to give a little; and untangling first (a move
-    // may trade one hex for two), then the max-min moves. Neither is better on every cut.
+    // twisted or inside the tool, then the higher minimum): max-min moves alone, which keep
+    // every valid hex valid but stall where an inverted hex needs a neighbour to give a
+    // little; and untangling first (a move may trade one hex for two), then the max-min
+    // moves. Neither is better on every cut.
     const std::vector<Vec3> start_points = _m.points();
     const std::vector<NodeConstraint> start_constraint = P.constraint;
     auto smooth_with = [&](bool _untangle_first, std::size_t& _untangled) {

@@ -147,9 +147,7 @@ inline std::vector<unsigned char> prune_spurs(const std::vector<Vec3>& _pts, con
   }
   return dead;
 }
-}  // namespace detail
 
-namespace detail {
 /// One point where two were found for one place: the junction of two intersection lines is
 /// found at a vertex of their polylines where the tool patch changes, while the tool edge that
 /// makes it crosses the boundary at an exact point a little away (a thousandth of h, or a

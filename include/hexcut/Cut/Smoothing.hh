@@ -141,14 +141,10 @@ public:
   SmoothingResult run(const SmoothingOptions& _o = {}) {
     auto t0 = std::chrono::steady_clock::now();
     SmoothingResult R;
-    std::vector<int> nodes;
-    for (VertexHandle v : m_.vertices())
-      if (active_[v.idx()] && c_[v.idx()].kind != NodeConstraint::Fixed && !m_.vertex_cells(v).empty()) nodes.push_back(v.idx());
+    const std::vector<int> nodes = movable_nodes();
     R.n_active = nodes.size();
-    hint_face_.assign(m_.n_vertices(), -1);
-    start_ = m_.points();
+    begin(_o);
     strict_ = _o.strict_validity;
-    max_travel_sq_ = std::pow(_o.max_travel * bm_.h, 2);
     // the hexes the active nodes touch, and a cache of their quality kept current on every
     // accepted move, so the per-sweep statistics cost no quality evaluations
     cell_q_.assign(m_.n_cells_storage(), 2.0);
@@ -212,17 +208,13 @@ public:
   }
 
   /// Untangling: Gauss-Seidel descent on the sum, over the active nodes' hexes and their eight
-  /// corners, of max(0, _tau - det J / l^3)^2 (l: the hex's mean edge length). A move is kept when that sum drops, even if one
-  /// hex gets worse for it: the max-min moves of run() cannot trade one hex for two, and stall
+  /// corners, of max(0, _tau - det J / l^3)^2 (l: the hex's mean edge length). A move is kept
+  /// when that sum drops, even if one hex gets worse for it: the max-min moves of run() cannot trade one hex for two, and stall
   /// where an inverted hex can only be repaired by a neighbour giving a little (a pillow layer
   /// inserted flat between two constrained rows). Returns the number of moves.
   std::size_t untangle(const SmoothingOptions& _o, double _tau, int _sweeps) {
-    std::vector<int> nodes;
-    for (VertexHandle v : m_.vertices())
-      if (active_[v.idx()] && c_[v.idx()].kind != NodeConstraint::Fixed && !m_.vertex_cells(v).empty()) nodes.push_back(v.idx());
-    hint_face_.assign(m_.n_vertices(), -1);
-    start_ = m_.points();
-    max_travel_sq_ = std::pow(_o.max_travel * bm_.h, 2);
+    const std::vector<int> nodes = movable_nodes();
+    begin(_o);
     // per corner det J over the cube of the hex's mean edge length: unlike the scaled
     // Jacobian it does not saturate at -1 deep in a tangle, so the descent has a slope there
     auto penalty = [&](VertexHandle _v) {
@@ -253,36 +245,8 @@ public:
       for (int v : nodes) {
         VertexHandle vh(v);
         const double e0 = penalty(vh);
-        if (!(e0 > 0)) continue;
-        const Vec3 x = m_.point(vh);
-        double len = 0;
-        int k = 0;
-        for (EdgeHandle e : m_.vertex_edges(vh)) { len += (m_.point(m_.edge_other(e, vh)) - x).norm(); ++k; }
-        if (k == 0) continue;
-        len /= k;
-        const double eps = 1e-3 * len;
-        Vec3 g;
-        for (int d = 0; d < 3; ++d) {
-          Vec3 dx = Vec3::Zero();
-          dx[d] = eps;
-          m_.set_point(vh, x + dx);
-          const double ep = penalty(vh);
-          m_.set_point(vh, x - dx);
-          const double em = penalty(vh);
-          g[d] = (ep - em) / (2 * eps);
-        }
-        m_.set_point(vh, x);
-        const double gn = g.norm();
-        if (!(gn > 0) || !std::isfinite(gn)) continue;
-        for (double a : {0.3, 0.1, 0.03, 0.01}) {
-          NodeConstraint c = c_[v];
-          int face = -1;
-          Vec3 p = project(v, x - (a * len / gn) * g, c, &face);
-          if (!p.allFinite() || (p - start_[v]).squaredNorm() > max_travel_sq_) continue;
-          m_.set_point(vh, p);
-          if (penalty(vh) < e0 - 1e-12) { c_[v] = c; hint_face_[v] = face; ++moved; break; }
-          m_.set_point(vh, x);
-        }
+        if (!(e0 > 0) || m_.vertex_edges(vh).empty()) continue;
+        moved += descend_step(v, mean_edge_length(vh), e0, penalty, [&] { return penalty(vh) < e0 - 1e-12; });
       }
       moves += moved;
       if (moved == 0) break;
@@ -341,6 +305,24 @@ private:
   /// the local minimum does not.
   bool descend(int _v, double _len, std::pair<double, double>& _cur) {
     VertexHandle vh(_v);
+    auto soft_min = [&](VertexHandle _u) { return energy(_u); };
+    const double e0 = energy(vh);
+    return descend_step(_v, _len, e0, soft_min, [&] {
+      auto nw = local(vh);
+      if (!(nw.first >= _cur.first - 1e-12 && energy(vh) < e0 - 1e-12)) return false;
+      _cur = nw;
+      accept(vh);
+      return true;
+    });
+  }
+  /// One projected gradient step of node _v on `_energy` (central differences, step 1e-3
+  /// `_len`), tried at 0.3, 0.1, 0.03 and 0.01 `_len` along the descent direction, each put
+  /// back on the node's constraint and within its travel bound; the first position
+  /// `_keep()` accepts (asked with the node moved there) stays. `_e0`: the energy at the
+  /// node's current position.
+  template <class Energy, class Keep>
+  bool descend_step(int _v, double _len, double _e0, Energy&& _energy, Keep&& _keep) {
+    VertexHandle vh(_v);
     const Vec3 x = m_.point(vh);
     const double eps = 1e-3 * _len;
     Vec3 g;
@@ -348,30 +330,43 @@ private:
       Vec3 d = Vec3::Zero();
       d[k] = eps;
       m_.set_point(vh, x + d);
-      double ep = energy(vh);
+      const double ep = _energy(vh);
       m_.set_point(vh, x - d);
-      double em = energy(vh);
+      const double em = _energy(vh);
       g[k] = (ep - em) / (2 * eps);
     }
     m_.set_point(vh, x);
-    double gn = g.norm();
+    const double gn = g.norm();
     if (!(gn > 0) || !std::isfinite(gn)) return false;
-    const double e0 = energy(vh);
     for (double a : {0.3, 0.1, 0.03, 0.01}) {
       NodeConstraint c = c_[_v];
       int face = -1;
       Vec3 p = project(_v, x - (a * _len / gn) * g, c, &face);
       if (!p.allFinite() || (p - start_[_v]).squaredNorm() > max_travel_sq_) continue;
       m_.set_point(vh, p);
-      auto nw = local(vh);
-      if (nw.first >= _cur.first - 1e-12 && energy(vh) < e0 - 1e-12) {
-        _cur = nw; c_[_v] = c; hint_face_[_v] = face;
-        accept(vh);
-        return true;
-      }
+      if (_keep()) { c_[_v] = c; hint_face_[_v] = face; return true; }
       m_.set_point(vh, x);
     }
     return false;
+  }
+  /// The active nodes that may move: not fixed, in at least one hex.
+  std::vector<int> movable_nodes() const {
+    std::vector<int> nodes;
+    for (VertexHandle v : m_.vertices())
+      if (active_[v.idx()] && c_[v.idx()].kind != NodeConstraint::Fixed && !m_.vertex_cells(v).empty()) nodes.push_back(v.idx());
+    return nodes;
+  }
+  /// Per-run state: no patch hints yet, travel measured from here.
+  void begin(const SmoothingOptions& _o) {
+    hint_face_.assign(m_.n_vertices(), -1);
+    start_ = m_.points();
+    max_travel_sq_ = std::pow(_o.max_travel * bm_.h, 2);
+  }
+  double mean_edge_length(VertexHandle _v) const {
+    double len = 0;
+    int k = 0;
+    for (EdgeHandle e : m_.vertex_edges(_v)) { len += (m_.point(m_.edge_other(e, _v)) - m_.point(_v)).norm(); ++k; }
+    return k ? len / k : 0.0;
   }
   std::size_t relax(int _v, int _sweep, const SmoothingOptions& _o) {
     VertexHandle vh(_v);
