@@ -12,6 +12,7 @@
 #include <limits>
 #include <random>
 #include <sstream>
+#include <sstream>
 #include <string>
 
 namespace fs = std::filesystem;
@@ -227,19 +228,49 @@ TEST_CASE("io: MSH 4.1 round trip is bit-exact, with data arrays and physical ta
   DataArray phys{"gmsh:physical", 1, true, {}};
   for (size_t c = 0; c < m.hexes.size(); ++c) phys.values.push_back(c % 3 == 0 ? 7 : 12);
   m.cell_data.push_back(phys);
+  DataArray id{"cell_id", 1, true, {}};
+  for (size_t c = 0; c < m.hexes.size(); ++c) id.values.push_back(double(c));
+  m.cell_data.push_back(id);
   std::string p = io_path("rt.msh");
   hexcut::write_msh(p, m);
   std::string text = slurp(p);
   CHECK(text.rfind("$MeshFormat\n4.1 0 8\n", 0) == 0);
+  // Element tags count up in file order (meshio takes elements in file order and data by
+  // position; gmsh goes by tag): the cells come back grouped by entity, each with its data.
+  {
+    std::istringstream in(text.substr(text.find("$Elements\n")));
+    std::string line;
+    std::getline(in, line);
+    std::getline(in, line);
+    long long next = 1;
+    bool in_order = true;
+    while (std::getline(in, line) && line != "$EndElements") {
+      std::istringstream ls(line);
+      long long a = 0, b = 0, c = 0, d = 0;
+      ls >> a >> b >> c;
+      if (ls >> d && ls.peek() != EOF) { in_order = in_order && a == next; ++next; }  // an element line (9 numbers)
+    }
+    CHECK(in_order);
+    CHECK(next - 1 == (long long)m.hexes.size());
+  }
   MeshData r = hexcut::read_msh(p);
   CHECK(same_bits(r.points, m.points));
-  CHECK(r.hexes == m.hexes);  // cell order survives the grouping into entities
+  std::vector<size_t> order;  // entity 1 (physical 7) first, each in input order
+  for (size_t c = 0; c < m.hexes.size(); ++c) if (c % 3 == 0) order.push_back(c);
+  for (size_t c = 0; c < m.hexes.size(); ++c) if (c % 3 != 0) order.push_back(c);
+  REQUIRE(r.hexes.size() == m.hexes.size());
+  for (size_t k = 0; k < order.size(); ++k) CHECK(r.hexes[k] == m.hexes[order[k]]);
   check_same_arrays(m.point_data, r.point_data);
-  check_same_arrays(m.cell_data, r.cell_data);
+  const DataArray* rp = find(r.cell_data, "gmsh:physical");
+  REQUIRE(rp);
+  for (size_t k = 0; k < order.size(); ++k) CHECK(rp->values[k] == phys.values[order[k]]);
+  const DataArray* rid = find(r.cell_data, "cell_id");  // $ElementData, keyed by tag
+  REQUIRE(rid);
+  for (size_t k = 0; k < order.size(); ++k) CHECK(rid->values[k] == double(order[k]));
   // One volume entity per physical tag; the reader adds the entity tags.
   const DataArray* geo = find(r.cell_data, "gmsh:geometrical");
   REQUIRE(geo);
-  for (size_t c = 0; c < m.hexes.size(); ++c) CHECK(geo->values[c] == (c % 3 == 0 ? 1 : 2));
+  for (size_t k = 0; k < order.size(); ++k) CHECK(geo->values[k] == (order[k] % 3 == 0 ? 1 : 2));
   // Writing it again keeps those entities (geometrical tags consistent with physical ones).
   std::string p2 = io_path("rt2.msh");
   hexcut::write_msh(p2, r);

@@ -6,7 +6,8 @@
 ///
 /// Cells go into volume entities: one per "gmsh:geometrical" tag when that array exists and is
 /// consistent with "gmsh:physical", else one per "gmsh:physical" tag, else a single one. Node
-/// and element tags are the 1-based indices. Other data arrays become $NodeData/$ElementData.
+/// tags are the 1-based indices; element tags number the elements in file order (block by
+/// block), so a round trip through the file groups the cells by entity. Other data arrays become $NodeData/$ElementData.
 /// Coordinates are written in shortest round-trip form; the file appears only when complete.
 #include <hexcut/IO/IOCommon.hh>
 #include <hexcut/IO/MeshData.hh>
@@ -22,7 +23,9 @@ inline const DataArray* find_tag_array(const MeshData& _m, const char* _name) {
   return nullptr;
 }
 
-inline void write_msh_data(AtomicFile& _f, const DataArray& _a, size_t _k, bool _node, size_t _n) {
+/// `_order` (elements only): the cell written k-th, whose tag is k + 1.
+inline void write_msh_data(AtomicFile& _f, const DataArray& _a, size_t _k, bool _node, size_t _n,
+                           const std::vector<size_t>* _order = nullptr) {
   std::string& out = _f.buf();
   std::string name = _a.name.empty() ? "array_" + std::to_string(_k) : _a.name;
   std::replace(name.begin(), name.end(), '"', '\'');
@@ -37,9 +40,10 @@ inline void write_msh_data(AtomicFile& _f, const DataArray& _a, size_t _k, bool 
   const size_t nc = size_t(_a.n_components);
   for (size_t i = 0; i < _n; ++i) {
     append_int(out, static_cast<long long>(i + 1));
+    const size_t at = _order ? (*_order)[i] : i;
     for (size_t k = 0; k < nc; ++k) {
       out += ' ';
-      double v = _a.values[i * nc + k];
+      double v = _a.values[at * nc + k];
       if (as_int) append_int(out, static_cast<long long>(v));
       else append_real(out, v);
     }
@@ -160,6 +164,10 @@ inline void write_msh(const std::string& _path, const MeshData& _m) {
   out += nc ? " 1 " : " 0 ";
   append_int(out, static_cast<long long>(nc));
   out += '\n';
+  // Tags follow the file order (the k-th element written is tag k): readers that take elements
+  // in file order and data by tag (meshio) then agree with those that go by tag (gmsh).
+  std::vector<size_t> order;
+  order.reserve(nc);
   for (const auto& [tag, cells] : blocks) {
     out += "3 ";
     append_int(out, tag);
@@ -167,7 +175,8 @@ inline void write_msh(const std::string& _path, const MeshData& _m) {
     append_int(out, static_cast<long long>(cells.size()));
     out += '\n';
     for (size_t i : cells) {
-      append_int(out, static_cast<long long>(i + 1));
+      order.push_back(i);
+      append_int(out, static_cast<long long>(order.size()));
       for (int v : _m.hexes[i]) {
         out += ' ';
         append_int(out, v + 1);
@@ -182,7 +191,7 @@ inline void write_msh(const std::string& _path, const MeshData& _m) {
   for (size_t k = 0; k < _m.cell_data.size(); ++k) {
     const DataArray* a = &_m.cell_data[k];
     if (a == phys || (a == geo && use_geo)) continue;  // carried by the entities
-    write_msh_data(f, *a, k, false, nc);
+    write_msh_data(f, *a, k, false, nc, &order);
   }
   f.commit();
 }
