@@ -10,7 +10,9 @@
 #include <hexcut/Core/Types.hh>
 #include <hexcut/Tool/ToolMesh.hh>
 
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Cartesian_converter.h>
 #include <CGAL/boost/graph/graph_traits_TriMesh_ArrayKernelT.h>
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
@@ -131,6 +133,13 @@ public:
     return Point_3(_p[0], _p[1], _p[2]);
   }
   static Vec3 to_vec3(const Point_3& _p) { return Vec3(_p.x(), _p.y(), _p.z()); }
+  /// Exact constructions, for the one construction the cut's topology depends on
+  /// (triangle-triangle intersection in triangle_hits).
+  using EK = CGAL::Exact_predicates_exact_constructions_kernel;
+  static typename EK::Triangle_3 to_exact(const Triangle_3& _t) { return CGAL::Cartesian_converter<K, EK>()(_t); }
+  static Vec3 exact_to_vec3(const typename EK::Point_3& _p) {
+    return Vec3(CGAL::to_double(_p.x()), CGAL::to_double(_p.y()), CGAL::to_double(_p.z()));
+  }
 
 private:
   Closest closest_in(const Tree& _tree, const Vec3& _p, const Closest* _hint = nullptr) const;

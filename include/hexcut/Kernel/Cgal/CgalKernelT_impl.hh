@@ -192,43 +192,6 @@ bool CgalKernelT<ToolMeshT>::do_intersect_segment(const Vec3& _a, const Vec3& _b
 }
 
 namespace detail {
-/// The intersection segment of two non-coplanar triangles that do intersect, built from the
-/// crossings of each triangle's edges with the other triangle (signs by exact orientation).
-template <class K>
-std::optional<std::pair<Vec3, Vec3>> robust_triangle_segment(const typename K::Triangle_3& _p, const typename K::Triangle_3& _q) {
-  auto v = [](const typename K::Point_3& a) { return Vec3(a.x(), a.y(), a.z()); };
-  std::vector<Vec3> pts;
-  auto crossings = [&](const typename K::Triangle_3& e, const typename K::Triangle_3& t) {
-    const Vec3 A = v(t[0]), B = v(t[1]), C = v(t[2]);
-    const Vec3 n = (B - A).cross(C - A);
-    const double nn = n.squaredNorm();
-    if (nn == 0) return;
-    for (int i = 0; i < 3; ++i) {
-      const auto& P = e[i];
-      const auto& R = e[(i + 1) % 3];
-      auto oP = CGAL::orientation(t[0], t[1], t[2], P), oR = CGAL::orientation(t[0], t[1], t[2], R);
-      if (oP == oR && oP != CGAL::COPLANAR) continue;
-      const double dP = (v(P) - A).dot(n), dR = (v(R) - A).dot(n);
-      Vec3 X = (dP == dR) ? v(P) : Vec3(v(P) + (dP / (dP - dR)) * (v(R) - v(P)));
-      // inside t (barycentric, with a tolerance relative to the triangle size)
-      const Vec3 c0 = (B - A).cross(X - A), c1 = (C - B).cross(X - B), c2 = (A - C).cross(X - C);
-      const double tol = -1e-12 * nn;
-      if (c0.dot(n) >= tol && c1.dot(n) >= tol && c2.dot(n) >= tol) pts.push_back(X);
-    }
-  };
-  crossings(_p, _q);
-  crossings(_q, _p);
-  if (pts.size() < 2) return std::nullopt;
-  std::size_t bi = 0, bj = 1;
-  double best = -1;
-  for (std::size_t i = 0; i < pts.size(); ++i)
-    for (std::size_t j = i + 1; j < pts.size(); ++j) {
-      double d = (pts[i] - pts[j]).squaredNorm();
-      if (d > best) { best = d; bi = i; bj = j; }
-    }
-  if (best <= 0) return std::nullopt;
-  return std::make_pair(pts[bi], pts[bj]);
-}
 } // namespace detail
 
 template <class ToolMeshT>
@@ -244,16 +207,14 @@ CgalKernelT<ToolMeshT>::triangle_hits(const Vec3& _a, const Vec3& _b, const Vec3
   std::sort(ids.begin(), ids.end());  // deterministic: by face index
   for (auto f : ids) {
     const auto t = detail::cgal_face_triangle(*mesh_, f);
-    const auto r = CGAL::intersection(q, t);
-    if (!r) {
-      // EPICK's triangle-triangle construction can return nothing for a pair its exact
-      // predicate says intersects (seen on finely tessellated cylinders): rebuild the segment.
-      if (auto seg = detail::robust_triangle_segment<K>(q, t)) out.push_back(TriangleHit{seg->first, seg->second, int(f.idx())});
-      continue;
-    }
-    if (const Segment_3* s = boost::get<Segment_3>(&*r)) {
-      out.push_back(TriangleHit{to_vec3(s->source()), to_vec3(s->target()), int(f.idx())});
-    } else if (!boost::get<Point_3>(&*r)) {
+    // exact constructions: EPICK's triangle-triangle intersection (CGAL 5.5) can build NaN
+    // points and hand them to its own exact predicates, where GMP raises SIGFPE, on plain
+    // transversal pairs; it can also return nothing for a pair its predicate says meets
+    const auto r = CGAL::intersection(to_exact(q), to_exact(t));
+    if (!r) continue;
+    if (const auto* s = boost::get<typename EK::Segment_3>(&*r)) {
+      out.push_back(TriangleHit{exact_to_vec3(s->source()), exact_to_vec3(s->target()), int(f.idx())});
+    } else if (!boost::get<typename EK::Point_3>(&*r)) {
       if (_n_coplanar) ++*_n_coplanar;  // a triangle or polygon: coplanar overlap
     }
   }
