@@ -282,6 +282,16 @@ TEST_CASE("general: a void between the nodes of one hex is refused, not ignored"
   REQUIRE(r.invalid_cells.size() == 1);
   CHECK(r.invalid_cells[0] == 13);
   CHECK(r.invalid_reason.find("inside the tool") != std::string::npos);
+  CHECK(r.invalid_reason.find("between its nodes") != std::string::npos);
+  // off the centre of its hex, next to a tool part that does cut: the centroid test alone
+  // would pass this cut, with the small box's material still in the mesh
+  auto two = hexcut_test::make_cube(Vec3(0.7, 0.7, 0.7), Vec3(1.5, 1.5, 1.5));
+  two.append(hexcut_test::make_cube(Vec3(0.05, 0.05, 0.05), Vec3(0.12, 0.12, 0.12)));
+  HexMesh m2 = to_mesh(make_grid(3, 3, 3));
+  HexCutter<> c2(DefaultWeights{}, o);
+  const CutReport& r2 = c2.cut(m2, hexcut_test::to_mesh(two));
+  CHECK(!r2.valid);
+  CHECK(r2.invalid_reason.find("near (0.05 0.05 0.05) lies inside the mesh between its nodes") != std::string::npos);
 }
 
 TEST_CASE("general: cut() checks the tool") {

@@ -52,6 +52,13 @@ public:
 
   bool closed() const { return closed_; }
   double length() const { return length_; }
+  /// Maps the curve by p -> _scale p + _shift (a B-spline is affine invariant: its control
+  /// points map; knots are arc lengths and scale).
+  void transform(double _scale, const Vec3& _shift) {
+    for (Vec3& c : ctrl_) c = _scale * c + _shift;
+    for (double& k : knots_) k *= _scale;
+    length_ *= _scale;
+  }
   std::size_t n_points() const { return ctrl_.size(); }
 
   /// The point at arc-length parameter _s (chord length of the fitted samples).

@@ -26,6 +26,11 @@ public:
   std::size_t n_segments() const { return pts_.size() < 2 ? 0 : pts_.size() - 1; }
   const Vec3& front() const { return pts_.front(); }
   const Vec3& back() const { return pts_.back(); }
+  /// Maps the curve by p -> _scale p + _shift (arc lengths scale with it).
+  void transform(double _scale, const Vec3& _shift) {
+    for (Vec3& p : pts_) p = _scale * p + _shift;
+    for (double& s : s_) s *= _scale;
+  }
 
   /// The point at arc length _s (clamped, or wrapped on a closed curve).
   Vec3 at(double _s) const {

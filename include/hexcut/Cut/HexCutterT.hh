@@ -26,7 +26,9 @@
 #include <hexcut/Quality/Validity.hh>
 #include <hexcut/Tool/ToolCheck.hh>
 #include <functional>
+#include <cmath>
 #include <limits>
+#include <optional>
 #include <memory>
 
 namespace hexcut {
@@ -99,6 +101,20 @@ public:
   const CutReport& cut(Mesh& _m, const ToolMesh& _tool);
 
 private:
+  /// The frame the cut computes in: p -> (p - centre) * scale, with scale the power of two
+  /// that brings the largest side of the box around mesh and tool into [0.5, 1), and centre
+  /// (for a model far from the origin) that box's middle on a coarse binary grid. Both steps
+  /// are exact, so the frame holds the input's own geometry; results do not depend on the
+  /// model's units or place, and no construction meets a huge or tiny coordinate.
+  struct Frame {
+    Vec3 centre = Vec3::Zero();
+    double scale = 1.0;
+    Vec3 to_frame(const Vec3& _p) const { return (_p - centre) * scale; }
+    Vec3 to_world(const Vec3& _p) const { return _p / scale + centre; }
+  };
+  /// The cut proper, on mesh and tool in the frame.
+  const CutReport& cut_in_frame(Mesh& _m, const ToolMesh& _tool);
+
   template <class F>
   auto timed(const std::string& _name, F&& _f) {
     if (opt_.on_stage) opt_.on_stage(_name);
@@ -152,18 +168,62 @@ private:
   }
 
 
+  /// A closed part of the tool (faces connected through vertices) that lies inside the mesh
+  /// while no mesh node lies inside it: one of its vertices, else nothing.
+  static std::optional<Vec3> void_shell(const Mesh& _m, const ToolMesh& _tool, const Kernel& _tk, const Kernel& _bk) {
+    // shells by union-find over the faces' vertices
+    std::vector<int> up(_tool.n_vertices());
+    for (std::size_t i = 0; i < up.size(); ++i) up[i] = int(i);
+    auto find = [&](int x) { while (up[x] != x) x = up[x] = up[up[x]]; return x; };
+    for (auto f : _tool.faces()) {
+      int first = -1;
+      for (auto v : _tool.fv_range(f)) {
+        if (first < 0) first = find(v.idx());
+        else up[find(v.idx())] = first;
+      }
+    }
+    struct Box { Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300); int vertex = -1; bool has_node = false; };
+    std::vector<Box> box(up.size());
+    for (auto v : _tool.vertices()) {
+      if (_tool.status(v).deleted() || _tool.valence(v) == 0) continue;
+      Box& b = box[find(v.idx())];
+      const Vec3 p = detail::tool_vec3(_tool.point(v));
+      b.lo = b.lo.cwiseMin(p);
+      b.hi = b.hi.cwiseMax(p);
+      if (b.vertex < 0) b.vertex = v.idx();
+    }
+    std::vector<int> shells;
+    for (std::size_t i = 0; i < box.size(); ++i) if (box[i].vertex >= 0) shells.push_back(int(i));
+    for (VertexHandle v : _m.vertices()) {
+      const Vec3& p = _m.point(v);
+      for (int s : shells) {
+        Box& b = box[s];
+        if (b.has_node || (p.array() < b.lo.array()).any() || (p.array() > b.hi.array()).any()) continue;
+        if (_tk.inside(p)) b.has_node = true;
+      }
+    }
+    for (int s : shells) {
+      const Box& b = box[s];
+      if (b.has_node) continue;
+      const Vec3 p = detail::tool_vec3(_tool.point(ToolMesh::VertexHandle(b.vertex)));
+      if (_bk.inside(p)) return p;
+    }
+    return std::nullopt;
+  }
+
   void set_verdict(const Mesh& _m, const ResultCheck& _c) {
     report_.valid = _c.valid();
     report_.check = {_c.inverted.size(), _c.twisted.size(), _c.inside_tool.size(), _c.nonmanifold_edges, _c.overfull_faces};
     report_.invalid_cells.clear();
     for (CellHandle c : _c.bad_cells()) report_.invalid_cells.push_back(c.idx());
-    report_.invalid_reason = report_.valid ? std::string() : "the cut could not reach a valid mesh: " + describe(_c, _m);
+    report_.invalid_reason = report_.valid ? std::string() : "the cut could not reach a valid mesh: " + describe(_c, _m, [this](const Vec3& _p) { return frame_.to_world(_p); });
   }
 
   Weights weights_;
   CutOptions opt_;
   Nages nages_;
   CutReport report_;
+  Frame frame_;
 };
 
 /// A cutter with the default policies: `hexcut::HexCutter<> cutter; cutter.cut(mesh, tool);`
@@ -189,6 +249,57 @@ const CutReport& HexCutterT<Mesh, Traits>::cut(Mesh& _m, const ToolMesh& _tool) 
       if (auto bad = Kernel::self_intersection(_tool)) throw ToolError("tool: " + *bad);
   }
 
+  // ---- into the frame, and back on every way out ----
+  {
+    Vec3 lo = Vec3::Constant(std::numeric_limits<double>::max()), hi = -lo;
+    for (auto v : _m.vertices()) { lo = lo.cwiseMin(_m.point(v)); hi = hi.cwiseMax(_m.point(v)); }
+    for (auto v : _tool.vertices()) { const Vec3 p = detail::tool_vec3(_tool.point(v)); lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); }
+    frame_ = Frame{};
+    if ((hi.array() >= lo.array()).all()) {
+      const double side = (hi - lo).maxCoeff();
+      if (side > 0) {
+        frame_.scale = std::ldexp(1.0, -std::ilogb(side) - 1);
+        // The shift is exact too: the box centre rounded to a multiple of 2^k >= the side,
+        // of which every coordinate in the box is a multiple of the ulp, so p - centre needs
+        // no rounding and the frame holds exactly the input's geometry (coplanar stays
+        // coplanar). A model within a few sizes of the origin is not shifted at all.
+        const Vec3 mid = 0.5 * (lo + hi);
+        if (mid.cwiseAbs().maxCoeff() > 4.0 * side) {
+          const double grid = std::ldexp(1.0, std::ilogb(side) + 1);
+          for (int k = 0; k < 3; ++k) frame_.centre[k] = std::round(mid[k] / grid) * grid;
+        }
+      }
+    }
+  }
+  ToolMesh tool(_tool);
+  for (auto v : tool.vertices()) {
+    const Vec3 p = frame_.to_frame(detail::tool_vec3(tool.point(v)));
+    tool.set_point(v, ToolMesh::Point(p.x(), p.y(), p.z()));
+  }
+  tool.update_face_normals();
+  for (auto v : _m.vertices()) _m.set_point(v, frame_.to_frame(_m.point(v)));
+  auto back = [&] {
+    for (auto v : _m.vertices()) _m.set_point(v, frame_.to_world(_m.point(v)));
+    nages_.transform(1.0 / frame_.scale, frame_.centre);
+    report_.h /= frame_.scale;
+    for (auto& r : report_.relaxed) r.at = frame_.to_world(r.at);
+    for (auto& g : report_.worst_centres) g = frame_.to_world(g);
+  };
+  try {
+    cut_in_frame(_m, tool);
+  } catch (...) {
+    back();
+    throw;
+  }
+  back();
+  report_.seconds_total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_all).count();
+  return report_;
+}
+
+template <class Mesh, class Traits>
+const CutReport& HexCutterT<Mesh, Traits>::cut_in_frame(Mesh& _m, const ToolMesh& _tool) {
+  auto t_all = std::chrono::steady_clock::now();
+
   // ---- setup: tool features, kernels, the input boundary ----
   FeatureGraph fg;
   std::unique_ptr<Kernel> tk, bk;
@@ -213,7 +324,7 @@ const CutReport& HexCutterT<Mesh, Traits>::cut(Mesh& _m, const ToolMesh& _tool) 
     {
       char msg[200];
       std::snprintf(msg, sizeof msg, "the tool (size %.3g) and the mesh (size %.3g, cells %.3g) are more than a million times apart in scale",
-                    tool_size, mesh_size, bm.h);
+                    tool_size / frame_.scale, mesh_size / frame_.scale, bm.h / frame_.scale);
       throw Error(msg);
     }
   }
@@ -316,7 +427,37 @@ const CutReport& HexCutterT<Mesh, Traits>::cut(Mesh& _m, const ToolMesh& _tool) 
   for (auto r : del.remove) n_removed += r;
   if (_m.n_cells() > 0 && n_removed == _m.n_cells())
     throw Error("the tool swallows the whole mesh: all " + std::to_string(_m.n_cells()) + " hexes lie inside it");
+  // A tool part (shell) inside the mesh that holds no mesh node removes nothing: its
+  // material would stay in the hex around it. Such a void is refused, by place.
+  if (auto where = void_shell(_m, _tool, *tk, *bk)) {
+    ResultCheck chk = check_result(_m, *tk, {});  // names the hexes whose centroid it holds
+    set_verdict(_m, chk);
+    report_.valid = false;
+    char b[200];
+    const Vec3 g = frame_.to_world(*where);
+    std::snprintf(b, sizeof b, "a part of the tool near (%.6g %.6g %.6g) lies inside the mesh between its nodes: "
+                  "the hexes cannot resolve it (refine the mesh there)", g.x(), g.y(), g.z());
+    report_.invalid_reason = chk.valid() ? "the cut could not reach a valid mesh: " + std::string(b)
+                                         : report_.invalid_reason + " (" + b + ")";
+    report_.unchanged = true;
+    finish();
+    if (opt_.throw_if_invalid) throw InvalidCutError(report_.invalid_reason);
+    return report_;
+  }
   CutSurface Q = build_cut_surface(_m, bm, del.remove, inside);
+  if (Q.empty() && n_removed > 0) {
+    // The hexes to go meet no hex that stays: whole components of the mesh lie inside the
+    // tool. They go, and nothing else changes.
+    const std::size_t n_before = _m.n_cells();
+    delete_marked_cells(_m, del.remove);
+    report_.notice = "the tool swallows " + std::to_string(n_removed) + " of the " + std::to_string(n_before) +
+                     " hexes, whole parts of the mesh not connected to the rest; they are removed";
+    ResultCheck chk = check_result(_m, *tk, {});
+    set_verdict(_m, chk);
+    finish();
+    if (!report_.valid && opt_.throw_if_invalid) throw InvalidCutError(report_.invalid_reason);
+    return report_;
+  }
   if (Q.empty()) {
     // No hex goes. Unchanged is the right answer only if no hex holds tool material either (a
     // tool smaller than a hex, between its nodes, is a void the mesh cannot resolve).
@@ -339,9 +480,7 @@ const CutReport& HexCutterT<Mesh, Traits>::cut(Mesh& _m, const ToolMesh& _tool) 
 
   // ---- stage 2: matching (points, edges, faces) ----
   MatchState S;
-  ToolMesh normals(_tool);
-  normals.request_face_normals();
-  normals.update_face_normals();
+  const ToolMesh& normals = _tool;  // cut() updated its face normals
   auto patch_normal = [&](const Vec3& p, int patch) {
     auto c = tk->closest_on_patch(p, patch);
     if (c.face < 0) return Vec3(0, 0, 0);

@@ -72,6 +72,15 @@ struct Nages {
     return n;
   }
   bool empty() const { return points.empty() && edges.empty() && faces.empty(); }
+  /// Maps every coordinate by p -> _scale p + _shift (the cut computes in a normalised frame).
+  void transform(double _scale, const Vec3& _shift) {
+    for (auto& p : points) p.p = _scale * p.p + _shift;
+    for (auto& e : edges) {
+      e.curve.transform(_scale, _shift);
+      e.spline.transform(_scale, _shift);
+      e.spline_deviation *= _scale;
+    }
+  }
 };
 
 namespace detail {

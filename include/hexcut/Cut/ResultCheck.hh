@@ -125,11 +125,12 @@ ResultCheck check_result(const Mesh& _m, const Kernel& _tk, const std::vector<Ce
   return R;
 }
 
-/// One line naming what is wrong and where (for the error message of an invalid cut).
-template <class Mesh>
-std::string describe(const ResultCheck& _r, const Mesh& _m) {
+/// One line naming what is wrong and where (for the error message of an invalid cut), the
+/// positions mapped by `_world` (the cut computes in a normalised frame).
+template <class Mesh, class ToWorld>
+std::string describe(const ResultCheck& _r, const Mesh& _m, ToWorld&& _world) {
   auto at = [&](CellHandle c) {
-    const Vec3 g = _m.cell_centroid(c);
+    const Vec3 g = _world(_m.cell_centroid(c));
     char b[96];
     std::snprintf(b, sizeof b, " (first at %.6g %.6g %.6g)", g.x(), g.y(), g.z());
     return std::string(b);
@@ -141,11 +142,16 @@ std::string describe(const ResultCheck& _r, const Mesh& _m) {
   if (!_r.inside_tool.empty()) add(std::to_string(_r.inside_tool.size()) + " hexes inside the tool" + at(_r.inside_tool[0]));
   if (_r.nonmanifold_edges || _r.overfull_faces) {
     char b[128];
+    const Vec3 g = _world(_r.nonmanifold_at);
     std::snprintf(b, sizeof b, "non-manifold boundary: %zu edges, %zu faces (near %.6g %.6g %.6g)", _r.nonmanifold_edges,
-                  _r.overfull_faces, _r.nonmanifold_at.x(), _r.nonmanifold_at.y(), _r.nonmanifold_at.z());
+                  _r.overfull_faces, g.x(), g.y(), g.z());
     add(b);
   }
   return s;
+}
+template <class Mesh>
+std::string describe(const ResultCheck& _r, const Mesh& _m) {
+  return describe(_r, _m, [](const Vec3& _p) { return _p; });
 }
 
 }  // namespace hexcut
