@@ -203,6 +203,12 @@ int main(int argc, char** argv) {
       t = now;
     };
     hexcut::MeshData in = hexcut::read_mesh(args.input);
+    // mirrored hexes (all nine scaled Jacobians negative) are turned over; any other inverted,
+    // flat or degenerate hex refuses the run, by number
+    const std::size_t mirrored = hexcut::reorient_mirrored_hexes(in);
+    if (auto bad = hexcut::first_unusable_hex(in))
+      throw hexcut::IoError(args.input, "hex " + std::to_string(bad->cell) + " (counted from 0)",
+                            bad->what + ": the mesh cannot be cut until it is repaired");
     lap("read_mesh");
     std::vector<hexcut::ToolMesh> tools;
     for (const auto& tp : args.tools) {
@@ -254,6 +260,11 @@ int main(int argc, char** argv) {
       if (!rep.valid) break;  // a later cut would start from an invalid mesh
     }
     rep.unchanged = !changed;
+    if (mirrored) {
+      const std::string m = std::to_string(mirrored) + " mirrored input hexes reoriented (bottom and top quads swapped)";
+      notices.insert(notices.begin(), m);
+      rep.notice = rep.notice.empty() ? m : m + "; " + rep.notice;
+    }
 
     if (!args.output.empty()) {
       if (!args.quiet && rep.valid)  // an invalid run says one line, below

@@ -69,8 +69,10 @@ int main(int argc, char** argv) {
       std::printf("%s: %zu hexes, %zu nodes, %zu faces (%zu on the boundary), %zu edges\n", mesh_path.c_str(), m.n_cells(),
                   m.n_vertices(), m.n_faces(), m.boundary_faces().size(), m.n_edges());
       std::printf("  bbox [%g %g %g] - [%g %g %g], mean edge length h = %.6g\n", lo.x(), lo.y(), lo.z(), hi.x(), hi.y(), hi.z(), h);
-      std::printf("  scaled Jacobian: avg %.6f std %.6f min %.6f max %.6f, %zu below 0.2, %zu inverted\n", st.avg, st.std, st.min,
-                  st.max, st.below_0_2, st.inverted);
+      std::printf("  scaled Jacobian: avg %.6f std %.6f min %.6f max %.6f, %zu below 0.2, %zu inverted, %zu degenerate\n", st.avg,
+                  st.std, st.min, st.max, st.below_0_2, st.inverted, st.degenerate);
+      if (auto bad = hexcut::first_unusable_hex(d))
+        std::printf("  first unusable hex: %zu (counted from 0), %s: hexcut refuses this mesh\n", bad->cell, bad->what.c_str());
       if (!tool_path.empty())
         std::printf("%s: %zu triangles, closed, volume %.6g, %zu feature edges in %zu curves, %zu corners\n", tool_path.c_str(),
                     tr.n_faces, tr.volume, tr.n_feature_edges, tr.n_feature_curves, tr.n_corners);

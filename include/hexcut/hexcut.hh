@@ -8,6 +8,7 @@
 #include <hexcut/Core/HexMeshT.hh>
 #include <hexcut/IO/ReadMesh.hh>
 #include <hexcut/Kernel/Cgal/DefaultCutTraits.hh>
+#include <hexcut/Quality/InputHexes.hh>
 #include <hexcut/Quality/QualityStats.hh>
 #include <hexcut/Tool/ReadTool.hh>
 #include <hexcut/Tool/ToolCheck.hh>

@@ -72,6 +72,14 @@ write("out_of_range.vtk", vtk_text(pts, c))
 c = [list(x) for x in cells]; ids = list(c[5][1]); ids[6] = ids[0]; c[5] = (12, ids)
 write("repeated.vtk", vtk_text(pts, c))
 write("tetra.vtk", vtk_text(pts, cells + [(10, [0, 1, 3, 9])]))
+c = [list(x) for x in cells]; ids = list(c[2][1]); ids[0], ids[1] = ids[1], ids[0]; c[2] = (12, ids)
+write("inverted_hex.vtk", vtk_text(pts, c))                          # a bow-tie bottom quad
+p = list(pts); p[13 + 9] = p[13]                                      # node above the centre onto it
+write("flat_hex.vtk", vtk_text(p, cells))                             # hexes 4-7 get a zero-length edge
+c = [list(x) for x in cells]; ids = list(c[0][1]); c[0] = (12, ids[4:] + ids[:4])
+write("mirrored_hex.vtk", vtk_text(pts, c))                           # bottom and top quads swapped
+far = [(x * 0.6 + 3.2, y * 0.6 + 3.2, z * 0.6 + 3.2) for x, y, z in pts]
+write("two_blocks.vtk", vtk_text(pts + far, cells + [(12, [v + len(pts) for v in cl[1]]) for cl in cells]))
 
 # tools: ASCII STL boxes, outward oriented unless flipped
 QUADS = [((0, 0, 0), (0, 0, 1), (0, 1, 1), (0, 1, 0)), ((1, 0, 0), (1, 1, 0), (1, 1, 1), (1, 0, 1)),
@@ -188,7 +196,32 @@ try_cut() {
   row "$name" hexcut "$want" $rc "$err" "${problems[@]}"
 }
 
+# try_cut_notice CASE MESH TOOL N_HEX WORD: hexcut exits 0, writes N_HEX hexes and says WORD in
+# one notice line (mirrored hexes turned over, a swallowed component removed)
+try_cut_notice() {
+  local name=$1 mesh=$2 tool=$3 want_hex=$4 word=$5
+  local out=$tmp/out/$name err=$tmp/$name.cut.err rc problems=() n
+  mkdir -p "$out"
+  (cd "$tmp" && timeout 600 "$cut" "$mesh" "$tool" -o "$out/out.vtk" --report "$out/report.json") >"$tmp/$name.cut.out" 2>"$err"
+  rc=$?
+  grep -q "notice:.*$word" "$err" || problems+=("no notice with '$word' on stderr")
+  if [ -f "$out/out.vtk" ]; then
+    n=$("$info" --json "$out/out.vtk" | python3 -c 'import json,sys; d=json.load(sys.stdin); print(d["n_hex"], d["sj"]["inverted"], d["sj"]["degenerate"])')
+    [ "$n" = "$want_hex 0 0" ] || problems+=("output n_hex inverted degenerate: $n, want $want_hex 0 0")
+  else
+    problems+=("no output written")
+  fi
+  row "$name" hexcut 0 $rc "$err" "${problems[@]}"
+}
+
 M=$in/good.vtk T=$in/tool.stl
+for m in inverted_hex flat_hex; do
+  try_info "mesh_$m" 0 "$in/$m.vtk"
+  grep -q "first unusable hex" "$tmp/mesh_$m.info.out" || { echo "hexcut-info names no unusable hex for $m"; failed=$((failed + 1)); }
+  try_cut "mesh_$m" 2 "$in/$m.vtk" "$T"
+done
+try_cut_notice mesh_mirrored_hex "$in/mirrored_hex.vtk" "$T" 7 mirrored
+try_cut_notice mesh_two_blocks_one_swallowed "$in/two_blocks.vtk" "$in/misses.stl" 8 swallows
 for m in empty truncated garbage nan out_of_range repeated tetra; do
   try_info "mesh_$m" 2 "$in/$m.vtk"
   try_cut "mesh_$m" 2 "$in/$m.vtk" "$T"

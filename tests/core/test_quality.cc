@@ -221,13 +221,18 @@ TEST_CASE("quality stats on a known list") {
   CHECK(s.max == 1.0);
   CHECK(s.below_0_2 == 2); // 0.1 and -0.2; 0.2 itself would not count
   CHECK(s.inverted == 1);
+  CHECK(s.degenerate == 0);
+  // Verdict's 1e30 for a collapsed hex is counted apart: it reads as "above 1", not as good
+  const auto g = hexcut::quality_stats_from_values({0.9, hexcut::ScaledJacobian::degenerate_value});
+  CHECK(g.degenerate == 1);
+  CHECK(g.inverted == 0);
 
   const auto e = hexcut::quality_stats_from_values({});
   CHECK(e.count == 0);
   CHECK(e.min == std::numeric_limits<double>::infinity());
   CHECK(e.max == -std::numeric_limits<double>::infinity());
   CHECK(hexcut::to_json(e) ==
-        "{\"avg\":0,\"std\":0,\"min\":null,\"max\":null,\"below_0_2\":0,\"inverted\":0,\"count\":0}");
+        "{\"avg\":0,\"std\":0,\"min\":null,\"max\":null,\"below_0_2\":0,\"inverted\":0,\"degenerate\":0,\"count\":0}");
 
   const auto b = hexcut::quality_stats_from_values({0.2, 0.0, 0.19999999999999998});
   CHECK(b.below_0_2 == 2);
@@ -266,7 +271,7 @@ TEST_CASE("quality_stats over hexes and to_json") {
   j.below_0_2 = 1;
   j.inverted = 1;
   CHECK(hexcut::to_json(j) == "{\"avg\":0.10000000000000001,\"std\":0.33333333333333331,\"min\":-0.5,"
-                              "\"max\":1,\"below_0_2\":1,\"inverted\":1,\"count\":3}");
+                              "\"max\":1,\"below_0_2\":1,\"inverted\":1,\"degenerate\":0,\"count\":3}");
 }
 
 TEST_CASE("histogram like numpy.histogram") {

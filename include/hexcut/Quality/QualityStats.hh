@@ -23,6 +23,9 @@ struct QualityStats {
   double max = -std::numeric_limits<double>::infinity();
   std::size_t below_0_2 = 0; ///< value < 0.2
   std::size_t inverted = 0;  ///< value < 0
+  /// value > 1e29: Verdict's answer for a hex with a zero-length edge (a collapsed, unusable
+  /// hex, however high the number reads; it also lifts max and avg)
+  std::size_t degenerate = 0;
 };
 
 namespace detail {
@@ -90,6 +93,7 @@ inline QualityStats quality_stats_from_values(const std::vector<double>& _values
     if (v > s.max) s.max = v;
     if (v < 0.2) ++s.below_0_2;
     if (v < 0.0) ++s.inverted;
+    if (v > 1e29) ++s.degenerate;
   }
   return s;
 }
@@ -129,7 +133,7 @@ inline std::vector<std::size_t> histogram(const std::vector<double>& _values, st
   return h;
 }
 
-/// {"avg":..,"std":..,"min":..,"max":..,"below_0_2":..,"inverted":..,"count":..}, reals with
+/// {"avg":..,"std":..,"min":..,"max":..,"below_0_2":..,"inverted":..,"degenerate":..,"count":..}, reals with
 /// 17 significant digits (round-trip exact); non-finite reals (empty input) as null.
 inline std::string to_json(const QualityStats& _s) {
   std::string j = "{\"avg\":";
@@ -142,6 +146,7 @@ inline std::string to_json(const QualityStats& _s) {
   detail::json_number(j, _s.max);
   j += ",\"below_0_2\":" + std::to_string(_s.below_0_2);
   j += ",\"inverted\":" + std::to_string(_s.inverted);
+  j += ",\"degenerate\":" + std::to_string(_s.degenerate);
   j += ",\"count\":" + std::to_string(_s.count) + "}";
   return j;
 }

@@ -1,0 +1,77 @@
+#pragma once
+/// \file InputHexes.hh
+/// What the command line does with unusable input hexes before it cuts:
+///  - reorient_mirrored_hexes(): a hex whose nine scaled Jacobians (eight corners and the
+///    centre) are all negative has its node order mirrored (bottom and top quads swapped, as
+///    some exporters write them); swapping them back makes it a good hex, so it is fixed.
+///  - first_unusable_hex(): any other hex with a value at or below flat_sj (inverted at a
+///    corner, or flat: zero volume there) or a zero-length edge (Verdict's degenerate value)
+///    cannot be cut around, and the run is refused naming it.
+/// The library's cut() itself only reports such hexes (CutReport::quality_in, notice).
+#include <hexcut/IO/MeshData.hh>
+#include <hexcut/Quality/ScaledJacobian.hh>
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <optional>
+#include <string>
+
+namespace hexcut {
+
+/// A hex is flat when its least corner value is at most this (the product of its edge lengths
+/// times 1e-6: flat to round-off of its own size, a singular stiffness matrix for a solver).
+constexpr double input_flat_sj = 1e-6;
+
+namespace detail {
+inline std::array<double, 9> input_hex_values(const MeshData& _d, std::size_t _c) {
+  std::array<Vec3, 8> p;
+  for (int k = 0; k < 8; ++k) p[k] = _d.points[std::size_t(_d.hexes[_c][k])];
+  std::array<double, 9> v;
+  ScaledJacobian::corner_values(p, v);
+  return v;
+}
+}  // namespace detail
+
+/// Swaps the bottom and top quads of every hex whose nine values are all negative. Returns how
+/// many were so reoriented.
+inline std::size_t reorient_mirrored_hexes(MeshData& _d) {
+  std::size_t n = 0;
+  for (std::size_t c = 0; c < _d.hexes.size(); ++c) {
+    const auto v = detail::input_hex_values(_d, c);
+    bool mirrored = true;
+    for (double x : v) mirrored = mirrored && x < -input_flat_sj && x < 1e29;
+    if (!mirrored) continue;
+    auto& h = _d.hexes[c];
+    for (int k = 0; k < 4; ++k) std::swap(h[k], h[k + 4]);
+    ++n;
+  }
+  return n;
+}
+
+struct UnusableHex {
+  std::size_t cell = 0;
+  std::string what;  ///< e.g. "inverted at a corner (scaled Jacobian -0.31)"
+};
+
+/// The first hex that is inverted, flat or degenerate at one of its nine points, if any.
+inline std::optional<UnusableHex> first_unusable_hex(const MeshData& _d) {
+  for (std::size_t c = 0; c < _d.hexes.size(); ++c) {
+    const auto v = detail::input_hex_values(_d, c);
+    double lo = 1e300;
+    bool degenerate = false;
+    for (double x : v) {
+      if (x > 1e29) degenerate = true;
+      else lo = std::min(lo, x);
+    }
+    if (degenerate) return UnusableHex{c, "degenerate (an edge of zero length)"};
+    if (lo <= input_flat_sj) {
+      char b[96];
+      std::snprintf(b, sizeof b, "%s (scaled Jacobian %.3g at a corner)", lo < -input_flat_sj ? "inverted" : "flat", lo);
+      return UnusableHex{c, b};
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace hexcut
