@@ -25,6 +25,14 @@ if(HEXCUT_CCACHE AND _hexcut_top)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${HEXCUT_CCACHE})
 endif()
 
+# -DHEXCUT_SANITIZE=address,undefined builds everything under those sanitizers (scripts/test.sh
+# runs the core and kernel suites and the fuzz regression corpus so).
+set(HEXCUT_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined")
+if(HEXCUT_SANITIZE)
+  add_compile_options(-fsanitize=${HEXCUT_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${HEXCUT_SANITIZE})
+endif()
+
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(hexcut_dependencies)
 

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Installs missing dependencies, builds everything in build/ (Release), runs the test suite and,
-# when ../shared/eval exists, the evaluation cases (skip with HEXCUT_SKIP_EVAL=1).
+# Installs missing dependencies, builds everything in build/ (Release), runs the test suite, the
+# core and kernel suites under ASan + UBSan (build-asan/) and, when ../shared/eval exists, the
+# evaluation cases (skip with HEXCUT_SKIP_EVAL=1).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/common.sh
@@ -11,6 +12,17 @@ if [ "${HEXCUT_SKIP_EVAL:-0}" != "1" ] && [ -d ../shared/eval ]; then sh ../shar
 hexcut_configure
 hexcut_build
 ctest --test-dir "$HEXCUT_BUILD_DIR" --output-on-failure
+
+# The core and kernel suites and the fuzz regression corpus again under ASan + UBSan (any
+# report fails the run); skip with HEXCUT_SKIP_SANITIZE=1.
+if [ "${HEXCUT_SKIP_SANITIZE:-0}" != "1" ]; then
+  asan=$HEXCUT_BUILD_DIR-asan
+  cmake -S . -B "$asan" -DCMAKE_BUILD_TYPE=Release -DHEXCUT_SANITIZE=address,undefined \
+    -DHEXCUT_BUILD_EXAMPLES=OFF -DHEXCUT_BUILD_BENCHMARKS=OFF
+  cmake --build "$asan" -j"$(nproc)" --target hexcut_core_tests hexcut_kernel_tests hexcut_replay_mesh hexcut_replay_tool
+  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    ctest --test-dir "$asan" --output-on-failure -LE packaging
+fi
 
 if [ "${HEXCUT_SKIP_EVAL:-0}" = "1" ]; then
   echo "hexcut: HEXCUT_SKIP_EVAL=1, evaluation skipped"

@@ -6,6 +6,8 @@ include(doctest)
 file(GLOB HEXCUT_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cc)
 file(GLOB HEXCUT_KERNEL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/kernel/*.cc)
 
+add_subdirectory(fuzz)
+
 add_executable(hexcut_core_tests main.cc ${HEXCUT_CORE_TESTS})
 target_link_libraries(hexcut_core_tests PRIVATE hexcut::hexcut doctest::doctest)
 target_compile_definitions(hexcut_core_tests PRIVATE
@@ -61,6 +63,9 @@ if(HEXCUT_BUILD_EXAMPLES)
     COMMAND ${HEXCUT_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/paths_cli.sh
       $<TARGET_FILE:hexcut-cli> ${PROJECT_SOURCE_DIR}/examples/data)
   set_tests_properties(hexcut_cli_paths PROPERTIES TIMEOUT 300 LABELS cli)
+  add_test(NAME hexcut_cli_signal
+    COMMAND ${HEXCUT_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/signal_cli.sh $<TARGET_FILE:hexcut-cli>)
+  set_tests_properties(hexcut_cli_signal PROPERTIES TIMEOUT 300 LABELS cli)
 
   if(EXISTS ${_hexcut_shared}/repro/inputs)
     # Inputs that once crashed, hung, over-read or cut invalidly: each ends as listed.

@@ -79,6 +79,53 @@ TEST_CASE("read_tool: a cube in every format") {
   }
 }
 
+// Binary PLY in both byte orders, with an extra vertex property, a colour and an edge element
+// the reader must read past: the project's own PLY parser (parse_ply).
+TEST_CASE("read_tool: binary PLY, both byte orders, extra properties and elements") {
+  Soup c = make_cube(Vec3(0, 0, 0), Vec3(1, 1, 1));
+  for (bool little : {true, false}) {
+    CAPTURE(little);
+    std::string b = std::string("ply\nformat ") + (little ? "binary_little_endian" : "binary_big_endian") +
+                    " 1.0\ncomment made by a test\nelement vertex 8\nproperty double x\nproperty float nx\n"
+                    "property double y\nproperty double z\nproperty uchar red\nelement face 12\n"
+                    "property list uchar int vertex_indices\nelement edge 1\nproperty int vertex1\nproperty int vertex2\n"
+                    "end_header\n";
+    auto put = [&](const void* _p, std::size_t _n) {
+      const char* q = static_cast<const char*>(_p);
+      for (std::size_t k = 0; k < _n; ++k) b += q[little ? k : _n - 1 - k];
+    };
+    for (const Vec3& p : c.v) {
+      const float nx = 0.5f;
+      const unsigned char red = 200;
+      put(&p[0], 8); put(&nx, 4); put(&p[1], 8); put(&p[2], 8); put(&red, 1);
+    }
+    for (const auto& f : c.f) {
+      const unsigned char n = 3;
+      put(&n, 1);
+      for (int i : f) put(&i, 4);
+    }
+    const int e[2] = {0, 1};
+    put(&e[0], 4); put(&e[1], 4);
+    const std::string name = little ? "bin_le.ply" : "bin_be.ply";
+    write_file(tmp(name), b);
+    ToolMesh m = read_tool(tmp(name));
+    CHECK(m.n_vertices() == 8);
+    CHECK(m.n_faces() == 12);
+    ToolReport r = inspect_tool(m);
+    CHECK(r.closed);
+    CHECK(r.oriented);
+    CHECK(r.volume == doctest::Approx(1.0).epsilon(1e-12));
+    // bounded: a list length beyond the bytes left, and a file cut short
+    std::string huge = b;
+    huge[b.find("end_header\n") + 11 + 8 * 29] = char(0xff);  // first face's count byte -> 255
+    write_file(tmp("huge_" + name), huge);
+    CHECK(has(read_msg(tmp("huge_" + name)), "bad list length 255"));  // 1020 bytes asked, 164 left
+    write_file(tmp("cut_" + name), b.substr(0, b.size() - 30));
+    const std::string cut = read_msg(tmp("cut_" + name));  // the last face's list runs past the end
+    CHECK((has(cut, "truncated PLY: the data ends early") || has(cut, "more items than the file has left")));
+  }
+}
+
 TEST_CASE("read_tool: a sphere from binary STL stays one connected closed surface") {
   Soup s = make_sphere(3);
   write_stl_binary(tmp("sphere.stl"), s);
@@ -157,6 +204,34 @@ TEST_CASE("read_tool: bad files") {
   SUBCASE("truncated OFF") {
     write_file(tmp("short.off"), "OFF\n8 12 0\n0 0 0\n1 0 0\n");
     CHECK(has(read_msg(tmp("short.off")), "truncated OFF"));
+  }
+  // OFF and OBJ are parsed by the project (OpenMesh's readers ran for minutes on a huge face
+  // count and aborted on an OBJ face without a vertex reference: both found by fuzz_tool)
+  SUBCASE("OFF face lines are checked") {
+    const std::string head = "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n";
+    write_file(tmp("huge.off"), head + "5555555555555555555555555500 1 2 3\n3 0 1 3\n3 0 3 2\n3 1 2 3\n");
+    CHECK(has(read_msg(tmp("huge.off")), "huge.off: line 7: bad number '5555555555555555555555555500' in a face"));
+    write_file(tmp("two.off"), head + "2 0 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n");
+    CHECK(has(read_msg(tmp("two.off")), "two.off: line 7: face with 2 vertices (needs at least 3)"));
+    write_file(tmp("short_face.off"), head + "4 0 1 2\n3 0 1 3\n3 0 3 2\n3 1 2 3\n");
+    CHECK(has(read_msg(tmp("short_face.off")), "short_face.off: line 7: face announces 4 vertices, the line has 3"));
+    write_file(tmp("range.off"), head + "3 0 2 4\n3 0 1 3\n3 0 3 2\n3 1 2 3\n");
+    CHECK(has(read_msg(tmp("range.off")), "range.off: line 7: face refers to vertex 4 of 4"));
+    write_file(tmp("homog.off"), "4OFF\n4 4 0\n0 0 0 1\n");
+    CHECK(has(read_msg(tmp("homog.off")), "unsupported OFF variant '4OFF'"));
+  }
+  SUBCASE("OBJ face lines are checked") {
+    const std::string v = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n";
+    write_file(tmp("slash.obj"), v + "f /2 3 4\n");
+    CHECK(has(read_msg(tmp("slash.obj")), "slash.obj: line 5: bad vertex reference '/2'"));
+    write_file(tmp("zero.obj"), v + "f 0 1 2\n");
+    CHECK(has(read_msg(tmp("zero.obj")), "bad vertex reference '0'"));
+    write_file(tmp("short.obj"), v + "f 1 2\n");
+    CHECK(has(read_msg(tmp("short.obj")), "short.obj: line 5: face needs at least 3 vertices"));
+    write_file(tmp("range.obj"), v + "f 1 2 9\n");
+    CHECK(has(read_msg(tmp("range.obj")), "range.obj: line 5: face refers to vertex 9 of 4"));
+    write_file(tmp("back.obj"), v + "f -5 -1 -2\n");
+    CHECK(has(read_msg(tmp("back.obj")), "face refers to vertex 0 of 4"));
   }
 }
 

@@ -572,11 +572,14 @@ private:
 
 } // namespace detail
 
-/// Reads a gmsh MSH 2.2 or 4.1 file (ASCII or binary) of hexahedra. Throws IoError on any problem.
-inline MeshData read_msh(const std::string& _path) {
-  std::string buf = detail::read_whole_file(_path);
-  detail::MshReader r(_path, buf);
+/// Parses a gmsh MSH 2.2 or 4.1 file (ASCII or binary) of hexahedra held in memory; `_name`
+/// names it in errors. Throws IoError on any problem (the fuzz targets call this one).
+inline MeshData read_msh_data(const std::string& _name, const std::string& _buf) {
+  detail::MshReader r(_name, _buf);
   return r.run();
 }
+
+/// Reads a gmsh MSH 2.2 or 4.1 file (ASCII or binary) of hexahedra. Throws IoError on any problem.
+inline MeshData read_msh(const std::string& _path) { return read_msh_data(_path, detail::read_whole_file(_path)); }
 
 } // namespace hexcut

@@ -561,11 +561,14 @@ private:
 
 } // namespace detail
 
-/// Reads a legacy VTK UNSTRUCTURED_GRID of hexahedra. Throws IoError on any problem.
-inline MeshData read_vtk(const std::string& _path) {
-  std::string buf = detail::read_whole_file(_path);
-  detail::VtkReader r(_path, buf);
+/// Parses a legacy VTK UNSTRUCTURED_GRID of hexahedra held in memory; `_name` names it in
+/// errors. Throws IoError on any problem (the fuzz targets call this one).
+inline MeshData read_vtk_data(const std::string& _name, const std::string& _buf) {
+  detail::VtkReader r(_name, _buf);
   return r.run();
 }
+
+/// Reads a legacy VTK UNSTRUCTURED_GRID of hexahedra. Throws IoError on any problem.
+inline MeshData read_vtk(const std::string& _path) { return read_vtk_data(_path, detail::read_whole_file(_path)); }
 
 } // namespace hexcut

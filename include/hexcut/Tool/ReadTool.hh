@@ -1,6 +1,10 @@
 #pragma once
 /// \file ReadTool.hh
-/// read_tool(): load a tool surface (STL ascii/binary, OFF, OBJ, PLY) through OpenMesh::IO.
+/// read_tool(): load a tool surface (STL ascii/binary, OFF, OBJ, PLY). STL and binary OFF go
+/// through OpenMesh::IO after the project's header and size checks; ASCII OFF, OBJ and PLY are
+/// parsed here (parse_off, parse_obj, parse_ply: every count bounded by what the file holds,
+/// coordinates in double precision), since OpenMesh's readers for them hung, aborted or
+/// allocated without bound on fuzzed files.
 ///
 /// The reader only rejects what makes a file unusable as data (missing, empty, truncated,
 /// unparsable, non-finite, no faces). Topological defects (open, non-manifold, misoriented,
@@ -23,6 +27,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -81,11 +86,6 @@ public:
 
   explicit ToolImporter(ToolMesh& _mesh) : Base(_mesh), m_(_mesh) {}
 
-  // Recorded in file order, so that double-precision coordinates can be put back afterwards.
-  VHandle add_vertex(const OpenMesh::Vec3f& _p) override { return record(Base::add_vertex(_p)); }
-  VHandle add_vertex(const OpenMesh::Vec3d& _p) override { return record(Base::add_vertex(_p)); }
-  VHandle add_vertex() override { return record(Base::add_vertex()); }  // PLY: then set_point
-
   OpenMesh::FaceHandle add_face(const VHandles& _vh) override {
     ++n_input;
     if (_vh.size() < 3) { ++n_dropped; return OpenMesh::FaceHandle(); }
@@ -104,23 +104,8 @@ public:
   std::size_t n_dropped = 0;   ///< triangles with a repeated corner (dropped)
   std::size_t n_invalid = 0;   ///< faces referring to a missing vertex (dropped)
   std::size_t n_split = 0;     ///< faces added on duplicated vertices
-  std::vector<VHandle> file_vertices;                ///< vertices in file order
-  std::vector<std::pair<VHandle, VHandle>> copies;   ///< (copy, original) made for split faces
-
-  /// Replaces the (float) coordinates OpenMesh parsed by the file's full-precision ones.
-  void set_precise_points(const std::vector<Vec3>& _p) {
-    if (_p.size() != file_vertices.size()) return;  // the parsers disagree: keep OpenMesh's
-    for (std::size_t i = 0; i < _p.size(); ++i)
-      m_.set_point(file_vertices[i], ToolMesh::Point(_p[i][0], _p[i][1], _p[i][2]));
-    for (auto& c : copies) m_.set_point(c.first, m_.point(c.second));
-  }
 
 private:
-  VHandle record(VHandle _v) {
-    file_vertices.push_back(_v);
-    return _v;
-  }
-
   bool can_link(VHandle _a, VHandle _b, VHandle _c) const {
     const VHandle v[3] = {_a, _b, _c};
     for (int i = 0; i < 3; ++i) {
@@ -140,9 +125,6 @@ private:
     // Copies: the point must be copied before add_vertex may reallocate.
     const ToolMesh::Point pa = m_.point(_a), pb = m_.point(_b), pc = m_.point(_c);
     VHandle a = m_.add_vertex(pa), b = m_.add_vertex(pb), c = m_.add_vertex(pc);
-    copies.emplace_back(a, _a);
-    copies.emplace_back(b, _b);
-    copies.emplace_back(c, _c);
     auto fh = m_.add_face(a, b, c);
     ++n_split;
     m_.status(a).set_fixed_nonmanifold(true);
@@ -247,16 +229,26 @@ inline double tool_parse_coord(const std::string& _path, int _line, const std::s
   return x;
 }
 
-/// OFF vertices in double precision; validates the header (OpenMesh may allocate wildly on junk).
-inline std::vector<Vec3> parse_off_vertices(const std::string& _path, const std::string& _data,
-                                            bool& _precise) {
+/// A polygon surface parsed by the project's own OFF and OBJ readers.
+struct ObjData {
+  std::vector<Vec3> vertices;
+  std::vector<std::vector<long>> faces;  ///< 0-based vertex indices
+};
+/// ASCII OFF, read by the project itself (OpenMesh's reader allocates without bound, or runs
+/// for minutes, on a face line with a huge vertex count): header, "x y z [colour...]" vertex
+/// lines in double precision, "n i0 .. i(n-1) [colour...]" face lines with 3 <= n and every
+/// index in range. `_ascii` is false for "OFF BINARY", which is left to OpenMesh (its
+/// counts checked here first). Homogeneous (4OFF) and n-dimensional (nOFF) files are refused.
+inline ObjData parse_off(const std::string& _path, const std::string& _data, bool& _ascii) {
   auto lines = tool_token_lines(_data, true);
-  _precise = false;
+  _ascii = false;
   if (lines.empty()) throw IoError(_path, "", "empty file (only comments or white space)");
   const std::string& head = lines[0].second[0];
   if (head.size() < 3 || head.compare(head.size() - 3, 3, "OFF") != 0)
     throw IoError(_path, "line " + std::to_string(lines[0].first),
                   "not an OFF file (header '" + head + "')");
+  if (head.find('4') != std::string::npos || head.find('n') != std::string::npos)
+    throw IoError(_path, "line " + std::to_string(lines[0].first), "unsupported OFF variant '" + head + "' (homogeneous or n-dimensional)");
   if (lines[0].second.size() > 1 && lines[0].second[1] == "BINARY") return {};  // OpenMesh's job
   // Counts follow the keyword, on the same line or the next one.
   std::vector<std::string> counts(lines[0].second.begin() + 1, lines[0].second.end());
@@ -289,41 +281,97 @@ inline std::vector<Vec3> parse_off_vertices(const std::string& _path, const std:
                   "truncated OFF: header announces " + std::to_string(nv) + " vertices and " +
                       std::to_string(nf) + " faces, the file has " + std::to_string(lines.size() - li) +
                       " data lines");
-  std::vector<Vec3> p;
-  p.reserve(std::size_t(nv));
+  ObjData d;
+  d.vertices.reserve(std::size_t(nv));
   for (long i = 0; i < nv; ++i) {
     const auto& l = lines[li + std::size_t(i)];
     if (l.second.size() < 3)
       throw IoError(_path, "line " + std::to_string(l.first), "vertex needs 3 coordinates");
-    p.emplace_back(tool_parse_coord(_path, l.first, l.second[0]), tool_parse_coord(_path, l.first, l.second[1]),
-                   tool_parse_coord(_path, l.first, l.second[2]));
+    d.vertices.emplace_back(tool_parse_coord(_path, l.first, l.second[0]), tool_parse_coord(_path, l.first, l.second[1]),
+                            tool_parse_coord(_path, l.first, l.second[2]));
   }
-  // Homogeneous/n-dimensional variants: OpenMesh converts them, we do not second-guess.
-  _precise = head.find('4') == std::string::npos && head.find('n') == std::string::npos;
-  return p;
+  d.faces.reserve(std::size_t(nf));
+  for (long i = 0; i < nf; ++i) {
+    const auto& l = lines[li + std::size_t(nv + i)];
+    const std::string at = "line " + std::to_string(l.first);
+    auto integer = [&](const std::string& _t) {
+      char* end = nullptr;
+      errno = 0;
+      const long x = std::strtol(_t.c_str(), &end, 10);
+      if (_t.empty() || *end != '\0' || errno == ERANGE) throw IoError(_path, at, "bad number '" + _t + "' in a face");
+      return x;
+    };
+    const long n = integer(l.second[0]);
+    if (n < 3) throw IoError(_path, at, "face with " + std::to_string(n) + " vertices (needs at least 3)");
+    if (long(l.second.size()) - 1 < n)
+      throw IoError(_path, at, "face announces " + std::to_string(n) + " vertices, the line has " + std::to_string(l.second.size() - 1));
+    std::vector<long> f;
+    f.reserve(std::size_t(n));
+    for (long k = 1; k <= n; ++k) {
+      const long v = integer(l.second[std::size_t(k)]);
+      if (v < 0 || v >= nv)
+        throw IoError(_path, at, "face refers to vertex " + std::to_string(v) + " of " + std::to_string(nv));
+      f.push_back(v);
+    }
+    d.faces.push_back(std::move(f));
+  }
+  _ascii = true;
+  return d;
 }
 
-inline std::vector<Vec3> parse_obj_vertices(const std::string& _path, const std::string& _data) {
-  std::vector<Vec3> p;
+/// OBJ, read by the project itself (OpenMesh's reader aborts on an assertion for a face line
+/// without a usable vertex reference): "v x y z" in double precision and "f a b c ..." with
+/// references "i", "i/t", "i//n" or "i/t/n", negative ones counting back from the vertices
+/// read so far. Every other line (vt, vn, g, o, s, usemtl, l, ...) is skipped.
+inline ObjData parse_obj(const std::string& _path, const std::string& _data) {
+  ObjData d;
+  std::vector<int> face_line;
   for (auto& l : tool_token_lines(_data, true)) {
-    if (l.second[0] != "v") continue;
-    if (l.second.size() < 4)
-      throw IoError(_path, "line " + std::to_string(l.first), "vertex needs 3 coordinates");
-    p.emplace_back(tool_parse_coord(_path, l.first, l.second[1]), tool_parse_coord(_path, l.first, l.second[2]),
-                   tool_parse_coord(_path, l.first, l.second[3]));
+    const std::string at = "line " + std::to_string(l.first);
+    if (l.second[0] == "v") {
+      if (l.second.size() < 4) throw IoError(_path, at, "vertex needs 3 coordinates");
+      d.vertices.emplace_back(tool_parse_coord(_path, l.first, l.second[1]), tool_parse_coord(_path, l.first, l.second[2]),
+                              tool_parse_coord(_path, l.first, l.second[3]));
+    } else if (l.second[0] == "f") {
+      if (l.second.size() < 4) throw IoError(_path, at, "face needs at least 3 vertices");
+      std::vector<long> f;
+      for (std::size_t k = 1; k < l.second.size(); ++k) {
+        const std::string& t = l.second[k];
+        const std::string ref = t.substr(0, t.find('/'));
+        char* end = nullptr;
+        errno = 0;
+        const long i = std::strtol(ref.c_str(), &end, 10);
+        if (ref.empty() || *end != '\0' || errno == ERANGE || i == 0)
+          throw IoError(_path, at, "bad vertex reference '" + t + "'");
+        // negative: relative to the vertices read so far (-1 is the last one)
+        f.push_back(i > 0 ? i - 1 : long(d.vertices.size()) + i);
+      }
+      d.faces.push_back(std::move(f));
+      face_line.push_back(l.first);
+    }
   }
-  return p;
+  for (std::size_t k = 0; k < d.faces.size(); ++k)
+    for (long i : d.faces[k])
+      if (i < 0 || i >= long(d.vertices.size()))
+        throw IoError(_path, "line " + std::to_string(face_line[k]),
+                      "face refers to vertex " + std::to_string(i + 1) + " of " + std::to_string(d.vertices.size()));
+  return d;
 }
 
-/// ASCII PLY vertices (first element "vertex" with scalar properties only); else empty, and
-/// OpenMesh's single-precision values stay. Also refuses a header without end_header.
-inline std::vector<Vec3> parse_ply_vertices(const std::string& _path, const std::string& _data) {
+/// PLY, read by the project itself (OpenMesh's reader loops forever on some edited format
+/// lines, crashes on some element lines, and runs for minutes on a face with a huge vertex
+/// count): ASCII and binary (both byte orders), elements in any order, every count bounded by
+/// the bytes or words left. Takes x, y, z of "vertex" (in double precision) and the list
+/// "vertex_indices" (or "vertex_index") of "face"; everything else is read past.
+inline ObjData parse_ply(const std::string& _path, const std::string& _data) {
   auto lines = tool_token_lines(_data, false);
   if (lines.empty() || lines[0].second[0] != "ply")
     throw IoError(_path, "line 1", "not a PLY file (no 'ply' magic)");
   std::size_t i = 1, end_header = 0;
   bool ascii = false;
-  struct Elem { std::string name; long n; std::vector<std::string> props; bool scalar = true; };
+  struct Prop { std::string name, type, count_type; bool list = false; };
+  struct Elem { std::string name; long n; std::vector<Prop> props; };
+  bool little = true;
   std::vector<Elem> elems;
   // The header is checked line by line before OpenMesh sees it: its reader loops forever on
   // some edited format lines and crashes on some edited element lines.
@@ -349,6 +397,7 @@ inline std::vector<Vec3> parse_ply_vertices(const std::string& _path, const std:
         bad("expected 'format ascii|binary_little_endian|binary_big_endian 1.0'");
       have_format = true;
       ascii = t[1] == "ascii";
+      little = t[1] != "binary_big_endian";
     } else if (t[0] == "element") {
       if (t.size() != 3) bad("expected 'element NAME COUNT'");
       Elem e;
@@ -362,50 +411,145 @@ inline std::vector<Vec3> parse_ply_vertices(const std::string& _path, const std:
       if (elems.empty()) bad("a property before any element");
       if (t.size() == 5 && t[1] == "list") {
         if (!is_type(t[2]) || !is_type(t[3])) bad("unknown list types");
-        elems.back().scalar = false;
+        if (t[2] == "float" || t[2] == "double" || t[2] == "float32" || t[2] == "float64") bad("a list count must be an integer type");
+        elems.back().props.push_back({t[4], t[3], t[2], true});
       } else if (t.size() != 3 || !is_type(t[1])) {
         bad("expected 'property TYPE NAME' or 'property list TYPE TYPE NAME'");
+      } else {
+        elems.back().props.push_back({t[2], t[1], "", false});
       }
-      elems.back().props.push_back(t.back());
     } else {
       bad("unknown keyword '" + t[0] + "'");
     }
   }
   if (!have_format && end_header != 0) throw IoError(_path, "line 2", "PLY header without a format line");
   if (end_header == 0) throw IoError(_path, "header", "truncated PLY: no end_header");
-  if (!ascii || elems.empty() || elems[0].name != "vertex" || !elems[0].scalar) return {};
-  int ix = -1, iy = -1, iz = -1;
-  for (int k = 0; k < int(elems[0].props.size()); ++k) {
-    if (elems[0].props[k] == "x") ix = k;
-    if (elems[0].props[k] == "y") iy = k;
-    if (elems[0].props[k] == "z") iz = k;
+  // ---- the body: a word stream (ASCII) or a byte cursor (binary) ----
+  auto type_size = [](const std::string& _t) -> std::size_t {
+    if (_t == "char" || _t == "uchar" || _t == "int8" || _t == "uint8") return 1;
+    if (_t == "short" || _t == "ushort" || _t == "int16" || _t == "uint16") return 2;
+    if (_t == "double" || _t == "float64") return 8;
+    return 4;
+  };
+  std::size_t pos = 0;  // binary: byte offset of the body
+  std::vector<std::pair<int, std::string>> words;  // ASCII: (line, word) after end_header
+  if (ascii) {
+    for (std::size_t k = end_header + 1; k < lines.size(); ++k)
+      for (const auto& w : lines[k].second) words.emplace_back(lines[k].first, w);
+  } else {
+    const std::size_t e = _data.find("end_header");
+    pos = _data.find('\n', e);
+    if (e == std::string::npos || pos == std::string::npos) throw IoError(_path, "header", "truncated PLY: no end_header");
+    ++pos;
   }
-  if (ix < 0 || iy < 0 || iz < 0) return {};
-  if (lines.size() < end_header + 1 + std::size_t(elems[0].n))
-    throw IoError(_path, "line " + std::to_string(lines.back().first),
-                  "truncated PLY: fewer than " + std::to_string(elems[0].n) + " vertex lines");
-  std::vector<Vec3> p;
-  for (long k = 0; k < elems[0].n; ++k) {
-    const auto& l = lines[end_header + 1 + std::size_t(k)];
-    const int need = std::max(ix, std::max(iy, iz));
-    if (int(l.second.size()) <= need)
-      throw IoError(_path, "line " + std::to_string(l.first), "vertex line too short");
-    p.emplace_back(tool_parse_coord(_path, l.first, l.second[ix]), tool_parse_coord(_path, l.first, l.second[iy]),
-                   tool_parse_coord(_path, l.first, l.second[iz]));
+  std::size_t wi = 0;
+  auto where = [&]() {
+    return ascii ? "line " + std::to_string(wi < words.size() ? words[wi].first : (lines.empty() ? 0 : lines.back().first))
+                 : "byte " + std::to_string(pos);
+  };
+  // one value of type _t, as a double (integers exactly up to 2^53)
+  auto value = [&](const std::string& _t) -> double {
+    if (ascii) {
+      if (wi >= words.size()) throw IoError(_path, where(), "truncated PLY: the data ends early");
+      const auto& w = words[wi++];
+      char* end = nullptr;
+      const double x = std::strtod(w.second.c_str(), &end);
+      if (end == w.second.c_str() || *end != '\0') throw IoError(_path, "line " + std::to_string(w.first), "bad number '" + w.second + "'");
+      return x;
+    }
+    const std::size_t n = type_size(_t);
+    if (pos + n > _data.size()) throw IoError(_path, where(), "truncated PLY: the data ends early");
+    unsigned char b[8];
+    for (std::size_t k = 0; k < n; ++k) b[k] = static_cast<unsigned char>(_data[pos + (little ? k : n - 1 - k)]);
+    pos += n;
+    if (_t == "float" || _t == "float32") { float f; std::memcpy(&f, b, 4); return f; }
+    if (_t == "double" || _t == "float64") { double d; std::memcpy(&d, b, 8); return d; }
+    std::uint64_t u = 0;
+    for (std::size_t k = 0; k < n; ++k) u |= std::uint64_t(b[k]) << (8 * k);
+    const bool is_signed = _t[0] != 'u';
+    if (is_signed && (u >> (8 * n - 1)) & 1) return double(std::int64_t(u) - (std::int64_t(1) << (8 * n - 1)) * 2);
+    return double(u);
+  };
+  auto items_left = [&](const std::string& _t) {
+    return ascii ? words.size() - wi : (_data.size() - pos) / type_size(_t);
+  };
+  ObjData d;
+  std::size_t n_vertex = 0;
+  bool have_vertex = false;
+  for (const Elem& e : elems) {
+    const bool is_vertex = e.name == "vertex", is_face = e.name == "face";
+    int ix = -1, iy = -1, iz = -1, il = -1;
+    for (int k = 0; k < int(e.props.size()); ++k) {
+      const Prop& pr = e.props[std::size_t(k)];
+      if (!pr.list && pr.name == "x") ix = k;
+      if (!pr.list && pr.name == "y") iy = k;
+      if (!pr.list && pr.name == "z") iz = k;
+      if (pr.list && (pr.name == "vertex_indices" || pr.name == "vertex_index")) il = k;
+    }
+    if (is_vertex) {
+      if (ix < 0 || iy < 0 || iz < 0) throw IoError(_path, "header", "PLY vertex element without x, y and z");
+      have_vertex = true;
+      n_vertex = std::size_t(e.n);
+      d.vertices.reserve(n_vertex);
+    }
+    if (is_face && il < 0) throw IoError(_path, "header", "PLY face element without a vertex_indices list");
+    for (long r = 0; r < e.n; ++r) {
+      Vec3 p = Vec3::Zero();
+      for (int k = 0; k < int(e.props.size()); ++k) {
+        const Prop& pr = e.props[std::size_t(k)];
+        if (!pr.list) {
+          if (is_vertex && (k == ix || k == iy || k == iz)) {
+            double x;
+            if (ascii && wi < words.size()) {  // with the word and its line on a bad one
+              x = tool_parse_coord(_path, words[wi].first, words[wi].second);
+              ++wi;
+            } else {
+              x = value(pr.type);
+              if (!std::isfinite(x)) throw IoError(_path, where(), "non-finite coordinate (NaN or inf)");
+            }
+            p[k == ix ? 0 : k == iy ? 1 : 2] = x;
+          } else {
+            (void)value(pr.type);
+          }
+          continue;
+        }
+        const double c = value(pr.count_type);
+        if (!(c >= 0) || c != std::floor(c) || c > double(items_left(pr.type)))
+          throw IoError(_path, where(), "bad list length " + std::to_string(c) + " (more items than the file has left)");
+        const std::size_t n = std::size_t(c);
+        if (is_face && k == il) {
+          if (n < 3) throw IoError(_path, where(), "face with " + std::to_string(n) + " vertices (needs at least 3)");
+          std::vector<long> f(n);
+          for (std::size_t q = 0; q < n; ++q) {
+            const double v = value(pr.type);
+            if (!(v >= 0) || v != std::floor(v) || v > 9e15) throw IoError(_path, where(), "bad vertex index " + std::to_string(v));
+            f[q] = long(v);
+          }
+          d.faces.push_back(std::move(f));
+        } else {
+          for (std::size_t q = 0; q < n; ++q) (void)value(pr.type);
+        }
+      }
+      if (is_vertex) d.vertices.push_back(p);
+    }
   }
-  return p;
+  if (!have_vertex) throw IoError(_path, "header", "PLY without a vertex element");
+  for (const auto& f : d.faces)
+    for (long v : f)
+      if (std::size_t(v) >= n_vertex)
+        throw IoError(_path, "", "face refers to vertex " + std::to_string(v) + " of " + std::to_string(n_vertex));
+  return d;
 }
 
 } // namespace detail
 
-/// Loads a tool surface. Throws IoError("<file>: <where>: <reason>") on unusable files.
-/// STL vertices are merged by OpenMesh (equal coordinates), so the surface is connected.
-/// STL stores floats (single precision); OFF, OBJ and ASCII PLY coordinates keep their doubles.
-inline ToolMesh read_tool(const std::string& _path, ReadToolInfo* _info = nullptr) {
+/// Parses a tool surface held in memory; `_path` names it in errors and its extension gives
+/// the format (the fuzz target calls this one). Throws IoError("<file>: <where>: <reason>") on
+/// unusable data. STL vertices are merged by OpenMesh (equal coordinates), so the surface is
+/// connected. STL stores floats (single precision); OFF, OBJ and ASCII PLY coordinates keep
+/// their doubles.
+inline ToolMesh read_tool_data(const std::string& _path, const std::string& data, ReadToolInfo* _info = nullptr) {
   detail::register_tool_readers();
-
-  // refuses FIFOs, devices and links to them, as the mesh reader does (no hang on /dev/zero)
-  std::string data = detail::read_whole_file(_path);
   if (data.empty()) throw IoError(_path, "", "empty file");
 
   const std::string ext = detail::tool_lower_ext(_path);
@@ -423,15 +567,16 @@ inline ToolMesh read_tool(const std::string& _path, ReadToolInfo* _info = nullpt
     throw IoError(_path, "", "empty file (only white space)");
   // OpenMesh parses OFF/OBJ/PLY coordinates as float: keep the file's doubles (also catches NaN
   // by line number, and junk headers OpenMesh would choke on).
-  std::vector<Vec3> precise;
+  detail::ObjData own;       // OBJ and ASCII OFF: parsed here, OpenMesh never sees them
+  bool own_parse = false;
   if (fmt == "OFF") {
-    bool usable = false;
-    precise = detail::parse_off_vertices(_path, data, usable);
-    if (!usable) precise.clear();
+    own = detail::parse_off(_path, data, own_parse);
   } else if (fmt == "OBJ") {
-    precise = detail::parse_obj_vertices(_path, data);
+    own = detail::parse_obj(_path, data);
+    own_parse = true;
   } else if (fmt == "PLY") {
-    precise = detail::parse_ply_vertices(_path, data);
+    own = detail::parse_ply(_path, data);
+    own_parse = true;
   }
 
   ToolMesh mesh;
@@ -441,7 +586,18 @@ inline ToolMesh read_tool(const std::string& _path, ReadToolInfo* _info = nullpt
   // Parse from memory with an explicit extension: the file is read once and STL's type is ours.
   std::istringstream is(data);
   bool ok = false;
-  try {
+  if (own_parse) {
+    // the project's own parse, straight into the importer
+    std::vector<OpenMesh::VertexHandle> vh;
+    vh.reserve(own.vertices.size());
+    for (const Vec3& p : own.vertices) vh.push_back(importer.add_vertex(OpenMesh::Vec3d(p[0], p[1], p[2])));
+    for (const auto& f : own.faces) {
+      std::vector<OpenMesh::VertexHandle> fv;
+      for (long i : f) fv.push_back(vh[std::size_t(i)]);
+      importer.add_face(fv);
+    }
+    ok = true;
+  } else try {
     // OpenMesh reports problems on its own streams; ours are the IoErrors (one line per run)
     struct Quiet {
       Quiet() { omerr().disable(); omout().disable(); omlog().disable(); }
@@ -455,7 +611,6 @@ inline ToolMesh read_tool(const std::string& _path, ReadToolInfo* _info = nullpt
   if (importer.n_invalid > 0)
     throw IoError(_path, "", std::to_string(importer.n_invalid) + " faces refer to missing vertices");
 
-  if (!precise.empty()) importer.set_precise_points(precise);
 
   for (auto v : mesh.vertices()) {
     const auto& p = mesh.point(v);
@@ -487,6 +642,12 @@ inline ToolMesh read_tool(const std::string& _path, ReadToolInfo* _info = nullpt
     }
   }
   return mesh;
+}
+
+/// Loads a tool surface from a file (see read_tool_data).
+inline ToolMesh read_tool(const std::string& _path, ReadToolInfo* _info = nullptr) {
+  // refuses FIFOs, devices and links to them, as the mesh reader does (no hang on /dev/zero)
+  return read_tool_data(_path, detail::read_whole_file(_path), _info);
 }
 
 } // namespace hexcut
