@@ -586,6 +586,12 @@ inline ToolMesh read_tool_data(const std::string& _path, const std::string& data
   // Parse from memory with an explicit extension: the file is read once and STL's type is ours.
   std::istringstream is(data);
   bool ok = false;
+  // OpenMesh reports problems on its own streams (add_face's "patch re-linking failed", its
+  // readers' messages); ours are the IoErrors (one line per run)
+  struct Quiet {
+    Quiet() { omerr().disable(); omout().disable(); omlog().disable(); }
+    ~Quiet() { omerr().enable(); omout().enable(); omlog().enable(); }
+  } quiet;
   if (own_parse) {
     // the project's own parse, straight into the importer
     std::vector<OpenMesh::VertexHandle> vh;
@@ -598,11 +604,6 @@ inline ToolMesh read_tool_data(const std::string& _path, const std::string& data
     }
     ok = true;
   } else try {
-    // OpenMesh reports problems on its own streams; ours are the IoErrors (one line per run)
-    struct Quiet {
-      Quiet() { omerr().disable(); omout().disable(); omlog().disable(); }
-      ~Quiet() { omerr().enable(); omout().enable(); omlog().enable(); }
-    } quiet;
     ok = OpenMesh::IO::IOManager().read(is, fmt == "STL" ? "stl" : ext, importer, opt);
   } catch (const std::exception& e) {
     throw IoError(_path, "", "cannot parse as " + fmt + ": " + e.what());
