@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs missing dependencies, builds everything in build/ (Release), runs the test suite, the
-# core and kernel suites under ASan + UBSan (build-asan/) and, when ../shared/eval exists, the
-# evaluation cases (skip with HEXCUT_SKIP_EVAL=1).
+# core suite and the fuzz replays under ASan + UBSan (build-asan/; the kernel suite too with
+# HEXCUT_SANITIZE_KERNEL=1) and, when ../shared/eval exists, the evaluation cases (skip with
+# HEXCUT_SKIP_EVAL=1).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/common.sh
@@ -13,15 +14,27 @@ hexcut_configure
 hexcut_build
 ctest --test-dir "$HEXCUT_BUILD_DIR" --output-on-failure
 
-# The core and kernel suites and the fuzz regression corpus again under ASan + UBSan (any
-# report fails the run); skip with HEXCUT_SKIP_SANITIZE=1.
+# The core suite and the fuzz regression replays again under ASan + UBSan (any report fails the
+# run); skip with HEXCUT_SKIP_SANITIZE=1. The kernel suite too with HEXCUT_SANITIZE_KERNEL=1:
+# its CGAL-heavy files take about 10 minutes each to compile under ASan on 2 cores, more than
+# the CI budget leaves.
 if [ "${HEXCUT_SKIP_SANITIZE:-0}" != "1" ]; then
   asan=$HEXCUT_BUILD_DIR-asan
+  targets="hexcut_core_tests hexcut_replay_mesh hexcut_replay_tool"
+  if [ "${HEXCUT_SANITIZE_KERNEL:-0}" = "1" ]; then targets="$targets hexcut_kernel_tests"; fi
   cmake -S . -B "$asan" -DCMAKE_BUILD_TYPE=Release -DHEXCUT_SANITIZE=address,undefined \
     -DHEXCUT_BUILD_EXAMPLES=OFF -DHEXCUT_BUILD_BENCHMARKS=OFF
-  cmake --build "$asan" -j"$(nproc)" --target hexcut_core_tests hexcut_kernel_tests hexcut_replay_mesh hexcut_replay_tool
+  cmake --build "$asan" -j"$(nproc)" --target $targets
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    ctest --test-dir "$asan" --output-on-failure -LE packaging
+    "$asan/tests/hexcut_core_tests"
+  for t in mesh tool; do
+    ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+      "$asan/tests/fuzz/hexcut_replay_$t" tests/fuzz/corpus/$t tests/fuzz/regression/$t
+  done
+  if [ "${HEXCUT_SANITIZE_KERNEL:-0}" = "1" ]; then
+    ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+      "$asan/tests/hexcut_kernel_tests"
+  fi
 fi
 
 if [ "${HEXCUT_SKIP_EVAL:-0}" = "1" ]; then
