@@ -20,20 +20,21 @@ run() {  # name mesh tool
   rm -f "$tmp/out.vtk"
   n=$((n + 1))
 }
-ext_tool=(stl off obj ply)
-for f in "$fuzz"/regression/tool/*; do
-  [ -f "$f" ] || continue
-  sel=$(od -An -tu1 -N1 "$f" | tr -d ' ')
-  t="$tmp/$(basename "$f").${ext_tool[$((sel & 3))]}"
-  tail -c +2 "$f" > "$t"
-  run "tool $(basename "$f")" "$data/plate.vtk" "$t"
-done
-for f in "$fuzz"/regression/mesh/*; do
-  [ -f "$f" ] || continue
-  sel=$(od -An -tu1 -N1 "$f" | tr -d ' ')
-  m="$tmp/$(basename "$f").$([ $((sel & 1)) -eq 1 ] && echo msh || echo vtk)"
-  tail -c +2 "$f" > "$m"
-  run "mesh $(basename "$f")" "$m" "$data/cylinder.stl"
-done
+# replay TARGET: each finding written back with the extension its first byte picked, and run
+# as the mesh (with a good tool) or the tool (with a good mesh)
+replay() {
+  local target=$1 f sel ext x
+  for f in "$fuzz"/regression/$target/*; do
+    [ -f "$f" ] || continue
+    sel=$(od -An -tu1 -N1 "$f" | tr -d ' ')
+    if [ "$target" = tool ]; then ext=(stl off obj ply); ext=${ext[$((sel & 3))]}; else ext=(vtk msh); ext=${ext[$((sel & 1))]}; fi
+    x="$tmp/$(basename "$f").$ext"
+    tail -c +2 "$f" > "$x"
+    if [ "$target" = tool ]; then run "tool $(basename "$f")" "$data/plate.vtk" "$x"
+    else run "mesh $(basename "$f")" "$x" "$data/cylinder.stl"; fi
+  done
+}
+replay tool
+replay mesh
 echo "$n inputs"
 exit $fail
