@@ -205,10 +205,12 @@ int main(int argc, char** argv) {
     hexcut::MeshData in = hexcut::read_mesh(args.input);
     // mirrored hexes (all nine scaled Jacobians negative) are turned over; any other inverted,
     // flat or degenerate hex refuses the run, by number
-    const std::size_t mirrored = hexcut::reorient_mirrored_hexes(in);
-    if (auto bad = hexcut::first_unusable_hex(in))
+    const hexcut::InputHexCheck hexes_in = hexcut::check_input_hexes(in);
+    if (const auto& bad = hexes_in.unusable)
       throw hexcut::IoError(args.input, "hex " + std::to_string(bad->cell) + " (counted from 0)",
                             bad->what + ": the mesh cannot be cut until it is repaired");
+    hexcut::reorient_hexes(in, hexes_in.mirrored);
+    const std::size_t mirrored = hexes_in.mirrored.size();
     lap("read_mesh");
     std::vector<hexcut::ToolMesh> tools;
     for (const auto& tp : args.tools) {

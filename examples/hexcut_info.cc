@@ -71,7 +71,11 @@ int main(int argc, char** argv) {
       std::printf("  bbox [%g %g %g] - [%g %g %g], mean edge length h = %.6g\n", lo.x(), lo.y(), lo.z(), hi.x(), hi.y(), hi.z(), h);
       std::printf("  scaled Jacobian: avg %.6f std %.6f min %.6f max %.6f, %zu below 0.2, %zu inverted, %zu degenerate\n", st.avg,
                   st.std, st.min, st.max, st.below_0_2, st.inverted, st.degenerate);
-      if (auto bad = hexcut::first_unusable_hex(d))
+      const hexcut::InputHexCheck check = hexcut::check_input_hexes(d);
+      if (!check.mirrored.empty())
+        std::printf("  %zu mirrored hexes (bottom and top quads swapped; hexcut reorients them), the first is %zu\n",
+                    check.mirrored.size(), check.mirrored.front());
+      if (const auto& bad = check.unusable)
         std::printf("  first unusable hex: %zu (counted from 0), %s: hexcut refuses this mesh\n", bad->cell, bad->what.c_str());
       if (!tool_path.empty())
         std::printf("%s: %zu triangles, closed, volume %.6g, %zu feature edges in %zu curves, %zu corners\n", tool_path.c_str(),

@@ -220,6 +220,10 @@ for m in inverted_hex flat_hex; do
   grep -q "first unusable hex" "$tmp/mesh_$m.info.out" || { echo "hexcut-info names no unusable hex for $m"; failed=$((failed + 1)); }
   try_cut "mesh_$m" 2 "$in/$m.vtk" "$T"
 done
+try_info mesh_mirrored_hex 0 "$in/mirrored_hex.vtk"
+# hexcut-info says what hexcut does with a mirrored hex: reorient it, not refuse the mesh
+grep -q "1 mirrored hexes" "$tmp/mesh_mirrored_hex.info.out" || { echo "hexcut-info does not report the mirrored hex"; failed=$((failed + 1)); }
+! grep -q "refuses" "$tmp/mesh_mirrored_hex.info.out" || { echo "hexcut-info says a mirrored-only mesh is refused"; failed=$((failed + 1)); }
 try_cut_notice mesh_mirrored_hex "$in/mirrored_hex.vtk" "$T" 7 mirrored
 try_cut_notice mesh_two_blocks_one_swallowed "$in/two_blocks.vtk" "$in/misses.stl" 8 swallows
 for m in empty truncated garbage nan out_of_range repeated tetra; do
