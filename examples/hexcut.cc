@@ -221,6 +221,7 @@ int main(int argc, char** argv) {
         throw hexcut::ToolError(tp + ": " + *bad);
       lap("check_tool");
     }
+    const std::vector<hexcut::GroupName> group_names = in.group_names;  // the mesh keeps no names
     hexcut::HexMesh mesh = hexcut::to_mesh(std::move(in));  // frees the file data before the topology build
     lap("topology");
 
@@ -274,6 +275,7 @@ int main(int argc, char** argv) {
       if (rep.valid || args.keep_invalid) {
         mesh.release_topology();  // not needed to write; keeps the peak memory down
         hexcut::MeshData out = hexcut::to_data(mesh);
+        out.group_names = group_names;
         if (!rep.valid) {
           hexcut::DataArray flag{"hexcut_invalid", 1, true, std::vector<double>(out.hexes.size(), 0.0)};
           for (int c : rep.invalid_cells) if (c >= 0 && std::size_t(c) < out.hexes.size()) flag.values[c] = 1.0;

@@ -228,6 +228,8 @@ TEST_CASE("io: MSH 4.1 round trip is bit-exact, with data arrays and physical ta
   DataArray phys{"gmsh:physical", 1, true, {}};
   for (size_t c = 0; c < m.hexes.size(); ++c) phys.values.push_back(c % 3 == 0 ? 7 : 12);
   m.cell_data.push_back(phys);
+  // named groups: the used volume ones are written, an unused one and a surface one are not
+  m.group_names = {{3, 7, "steel core"}, {3, 12, "rubber"}, {3, 99, "unused"}, {2, 7, "fixed_bottom"}};
   DataArray id{"cell_id", 1, true, {}};
   for (size_t c = 0; c < m.hexes.size(); ++c) id.values.push_back(double(c));
   m.cell_data.push_back(id);
@@ -261,6 +263,10 @@ TEST_CASE("io: MSH 4.1 round trip is bit-exact, with data arrays and physical ta
   REQUIRE(r.hexes.size() == m.hexes.size());
   for (size_t k = 0; k < order.size(); ++k) CHECK(r.hexes[k] == m.hexes[order[k]]);
   check_same_arrays(m.point_data, r.point_data);
+  CHECK(text.find("$PhysicalNames\n2\n3 7 \"steel core\"\n3 12 \"rubber\"\n$EndPhysicalNames\n$Entities") != std::string::npos);
+  REQUIRE(r.group_names.size() == 2);
+  CHECK(r.group_names[0].name == "steel core");
+  CHECK(r.group_names[1].tag == 12);
   const DataArray* rp = find(r.cell_data, "gmsh:physical");
   REQUIRE(rp);
   for (size_t k = 0; k < order.size(); ++k) CHECK(rp->values[k] == phys.values[order[k]]);
@@ -398,6 +404,10 @@ TEST_CASE("io: MSH 2.2 written by hand") {
   CHECK(phys->integral);
   CHECK(phys->values == std::vector<double>{8, 9});
   CHECK(geo->values == std::vector<double>{2, 3});
+  REQUIRE(m.group_names.size() == 1);  // $PhysicalNames
+  CHECK(m.group_names[0].dim == 3);
+  CHECK(m.group_names[0].tag == 9);
+  CHECK(m.group_names[0].name == "steel");
   CHECK(heat->values == std::vector<double>{-1, 2.5});
   CHECK(!heat->integral);
 }
@@ -667,6 +677,13 @@ TEST_CASE("io: cell indices out of range and repeated") {
   std::string dup = msh41_cube("$Elements\n1 1 1 1\n3 1 5 1\n1 1 2 3 4 5 6 7 8\n$EndElements\n");
   dup.replace(dup.find("\n8\n"), 3, "\n7\n");
   bad_msh("dupnode.msh", dup, "line 14", "node tag 7 appears twice");
+  const std::string fmt = "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n";
+  bad_msh("name_unquoted.msh", fmt + "$PhysicalNames\n1\n3 9 steel\n$EndPhysicalNames\n", "line 6",
+          "physical name must be a quoted string on its line, got 'steel'");
+  bad_msh("name_dim.msh", fmt + "$PhysicalNames\n1\n4 9 \"x\"\n$EndPhysicalNames\n", "line 6",
+          "physical dimension 4 is not 0 to 3");
+  bad_msh("name_count.msh", fmt + "$PhysicalNames\n99999\n3 9 \"x\"\n$EndPhysicalNames\n", "line 5",
+          "physical name count 99999 cannot fit in the rest of the file");
   // Writers refuse bad indices.
   MeshData w = make_grid(1, 1, 1);
   w.hexes[0][2] = 100;

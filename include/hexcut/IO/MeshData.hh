@@ -17,6 +17,13 @@ struct DataArray {
   std::vector<double> values;  ///< size = n_entities * n_components
 };
 
+/// A name given to a group tag of one dimension (gmsh's $PhysicalNames: "dim tag name").
+struct GroupName {
+  int dim = 3;
+  int tag = 0;
+  std::string name;
+};
+
 /// Hex node order is VTK's VTK_HEXAHEDRON (type 12): nodes 0-3 the bottom quad counter-clockwise
 /// seen from above (from +w), 4-7 the top quad above them (node i+4 above node i).
 struct MeshData {
@@ -24,6 +31,7 @@ struct MeshData {
   std::vector<std::array<int, 8>> hexes;
   std::vector<DataArray> point_data;
   std::vector<DataArray> cell_data;
+  std::vector<GroupName> group_names;  ///< names of "gmsh:physical" tags (dim 3) and of other groups
 };
 
 } // namespace hexcut

@@ -8,7 +8,8 @@
 /// and quadrangles (boundary elements) are skipped; any other volume element is an error.
 /// Points are ordered by node tag, cells by element tag. Cell data "gmsh:physical" and
 /// "gmsh:geometrical" hold the physical and elementary (entity) tags; $NodeData/$ElementData
-/// become point/cell data (integral if every value is an integer: MSH stores no type).
+/// become point/cell data (integral if every value is an integer: MSH stores no type);
+/// $PhysicalNames become MeshData::group_names.
 #include <hexcut/IO/IOCommon.hh>
 #include <hexcut/IO/MeshData.hh>
 
@@ -88,6 +89,7 @@ public:
       else if (name == "Elements") version_ == 2 ? elements2(at) : elements4(at);
       else if (name == "Entities" && version_ == 4) entities(at);
       else if (name == "NodeData" || name == "ElementData") data(at, name == "NodeData");
+      else if (name == "PhysicalNames") physical_names(at);
       else {
         skip_section(at, name);
         continue;
@@ -122,7 +124,8 @@ private:
   std::vector<Vec3> node_xyz_;
   std::vector<size_t> node_loc_;
   std::vector<Hex> hexes_;
-  std::map<long long, std::pair<size_t, size_t>> bad_;  // type -> (count, location of the first)
+  std::map<long long, std::pair<size_t, size_t>> bad_;
+  std::vector<GroupName> names_;  // type -> (count, location of the first)
   std::unordered_map<int, int> volume_phys_;           // v4 volume entity -> first physical tag
   bool any_phys_ = false, any_geo_ = false;
   std::vector<RawData> data_;
@@ -202,6 +205,26 @@ private:
     const char* f = std::search(p, e, end.begin(), end.end());
     if (f == e) fail(_at, "section $" + _name + " has no " + end);
     c_.set_pos(f + end.size());
+  }
+
+  // "n", then n lines "dim tag \"name\"": ASCII even in binary files.
+  void physical_names(const char* _at) {
+    (void)_at;
+    const size_t n = c_.read_count("physical name count", 6.0);
+    for (size_t i = 0; i < n; ++i) {
+      GroupName g;
+      const long long dim = c_.integer("physical dimension"), tag = c_.integer("physical tag");
+      if (dim < 0 || dim > 3) c_.fail(c_.token_pos(), "physical dimension " + std::to_string(dim) + " is not 0 to 3");
+      if (tag < 1 || tag > 2147483647) c_.fail(c_.token_pos(), "physical tag " + std::to_string(tag) + " is out of range");
+      g.dim = int(dim);
+      g.tag = int(tag);
+      c_.skip_ws();
+      const std::string_view rest = c_.line();
+      if (rest.size() < 2 || rest.front() != '"' || rest.back() != '"')
+        c_.fail(c_.token_pos(), "physical name must be a quoted string on its line, got " + quote_text(rest));
+      g.name = std::string(rest.substr(1, rest.size() - 2));
+      names_.push_back(std::move(g));
+    }
   }
 
   void add_node(long long _tag, const Vec3& _x, const char* _at) {
@@ -538,6 +561,7 @@ private:
     check_hexes(path, m, [&](size_t _c) { return where_offset(hexes_[_c].loc); });
     if (any_phys_) m.cell_data.push_back(std::move(phys));
     if (any_geo_) m.cell_data.push_back(std::move(geo));
+    m.group_names = std::move(names_);
     for (auto& d : data_) {
       DataArray a;
       a.name = d.name;

@@ -8,6 +8,7 @@
 /// consistent with "gmsh:physical", else one per "gmsh:physical" tag, else a single one. Node
 /// tags are the 1-based indices; element tags number the elements in file order (block by
 /// block), so a round trip through the file groups the cells by entity. Other data arrays become $NodeData/$ElementData.
+/// MeshData::group_names of the volume physical tags in use become $PhysicalNames.
 /// Coordinates are written in shortest round-trip form; the file appears only when complete.
 #include <hexcut/IO/IOCommon.hh>
 #include <hexcut/IO/MeshData.hh>
@@ -107,7 +108,29 @@ inline void write_msh(const std::string& _path, const MeshData& _m) {
 
   AtomicFile f(_path);
   std::string& out = f.buf();
-  out += "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Entities\n0 0 0 ";
+  out += "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n";
+  // Names of the volume physical groups the file uses (gmsh reads $PhysicalNames before $Entities).
+  std::vector<const GroupName*> names;
+  for (const auto& g : _m.group_names) {
+    bool used = false;
+    for (const auto& [tag, p] : ent_phys) used = used || (g.dim == 3 && p == g.tag && p != 0);
+    if (used) names.push_back(&g);
+  }
+  if (!names.empty()) {
+    out += "$PhysicalNames\n";
+    append_int(out, static_cast<long long>(names.size()));
+    out += '\n';
+    for (const GroupName* g : names) {
+      std::string name = g->name;
+      std::replace(name.begin(), name.end(), '"', '\'');
+      std::replace(name.begin(), name.end(), '\n', ' ');
+      out += "3 ";
+      append_int(out, g->tag);
+      out += " \"" + name + "\"\n";
+    }
+    out += "$EndPhysicalNames\n";
+  }
+  out += "$Entities\n0 0 0 ";
   append_int(out, static_cast<long long>(ent_phys.size()));
   out += '\n';
   for (const auto& [tag, p] : ent_phys) {

@@ -1,0 +1,76 @@
+#!/usr/bin/env bash
+# usage: msh_groups_cli.sh HEXCUT DATA_DIR
+#
+# Named volume groups survive a cut through MSH: a 12 x 12 x 6 plate in MSH 2.2 with two
+# physical volumes ("steel" x < 0.5, "rubber" x > 0.5, $PhysicalNames) is cut by the demo
+# cylinder into out.msh, which must carry both names with their tags, and every hex keeps the
+# group of its side of x = 0.5. When gmsh's Python API is there, gmsh reads the names back.
+set -uo pipefail
+cut=${1:?usage: msh_groups_cli.sh HEXCUT DATA_DIR}
+data=$(cd "${2:?usage: msh_groups_cli.sh HEXCUT DATA_DIR}" && pwd)
+source "$(dirname "${BASH_SOURCE[0]}")/check_lib.sh" msh_groups
+cd "$tmp"
+python3 - <<'PY'
+n, m = 12, 6
+idx = lambda i, j, k: 1 + i + (n + 1) * (j + (n + 1) * k)
+with open("in.msh", "w") as f:
+    f.write("$MeshFormat\n2.2 0 8\n$EndMeshFormat\n")
+    f.write('$PhysicalNames\n3\n3 1 "steel"\n3 2 "rubber"\n2 3 "fixed_bottom"\n$EndPhysicalNames\n')
+    f.write("$Nodes\n%d\n" % ((n + 1) ** 2 * (m + 1)))
+    for k in range(m + 1):
+        for j in range(n + 1):
+            for i in range(n + 1):
+                f.write("%d %r %r %r\n" % (idx(i, j, k), i / n, j / n, k / 12))
+    f.write("$EndNodes\n$Elements\n%d\n" % (n * n * m + n * n))
+    e = 0
+    for j in range(n):  # the bottom quads, a named surface group
+        for i in range(n):
+            e += 1
+            f.write("%d 3 2 3 3 %d %d %d %d\n" % (e, idx(i, j, 0), idx(i, j + 1, 0), idx(i + 1, j + 1, 0), idx(i + 1, j, 0)))
+    for k in range(m):
+        for j in range(n):
+            for i in range(n):
+                e += 1
+                g = 1 if i < n // 2 else 2
+                c = [idx(i, j, k), idx(i + 1, j, k), idx(i + 1, j + 1, k), idx(i, j + 1, k)]
+                c += [v + (n + 1) ** 2 for v in c]
+                f.write("%d 5 2 %d %d %s\n" % (e, g, g, " ".join(map(str, c))))
+    f.write("$EndElements\n")
+PY
+err=$("$cut" in.msh "$data/cylinder.stl" -o out.msh -q 2>&1); rc=$?
+[[ $rc -eq 0 && -s out.msh ]] || { bad "cut writes out.msh" "rc $rc: $err"; exit 1; }
+ok "cut writes out.msh"
+names=$(sed -n '/^\$PhysicalNames/,/^\$EndPhysicalNames/p' out.msh | tr '\n' '|')
+[[ "$names" == '$PhysicalNames|2|3 1 "steel"|3 2 "rubber"|$EndPhysicalNames|' ]] && ok "volume group names kept" || bad "volume group names kept" "$names"
+# every hex's group agrees with its side of the plate's middle (entity tags follow the groups)
+python3 - <<'PY' && ok "hexes keep their groups" || bad "hexes keep their groups" "see above"
+import sys
+t = open("out.msh").read().split("\n")
+nodes, i = {}, t.index("$Nodes") + 2
+while t[i] != "$EndNodes":
+    blk = t[i].split(); cnt = int(blk[3]); tags = [int(x) for x in t[i + 1:i + 1 + cnt]]
+    for k, tag in enumerate(tags): nodes[tag] = [float(x) for x in t[i + 1 + cnt + k].split()]
+    i += 1 + 2 * cnt
+ents, i = {}, t.index("$Entities") + 1
+nv = int(t[i].split()[3])
+for line in t[i + 1:i + 1 + nv]:
+    w = line.split(); ents[int(w[0])] = int(w[8]) if int(w[7]) else 0
+i, wrong, total = t.index("$Elements") + 2, 0, 0
+while t[i] != "$EndElements":
+    blk = t[i].split(); ent, cnt = int(blk[1]), int(blk[3])
+    for line in t[i + 1:i + 1 + cnt]:
+        v = [int(x) for x in line.split()[1:]]
+        cx = sum(nodes[x][0] for x in v) / 8
+        want = 1 if cx < 0.5 else 2
+        total += 1; wrong += ents[ent] != want
+    i += 1 + cnt
+print("hexes", total, "in the wrong group", wrong)
+sys.exit(1 if wrong or total < 700 else 0)
+PY
+if /usr/bin/python3 -c "import gmsh" 2>/dev/null; then
+  got=$(/usr/bin/python3 -c "
+import gmsh; gmsh.initialize(); gmsh.option.setNumber('General.Terminal', 0); gmsh.open('out.msh')
+print(sorted((d, t, gmsh.model.getPhysicalName(d, t)) for d, t in gmsh.model.getPhysicalGroups())); gmsh.finalize()")
+  [[ "$got" == "[(3, 1, 'steel'), (3, 2, 'rubber')]" ]] && ok "gmsh reads the names" || bad "gmsh reads the names" "$got"
+else echo "skip gmsh reads the names (no gmsh Python API)"; fi
+exit $fail
