@@ -69,6 +69,41 @@ inline Soup make_prism(int _n, double _r = 1.0, double _h = 1.0) {
   return s;
 }
 
+/// The prism over a convex outline in the plane z = 0 (counter-clockwise seen from +z), from
+/// z = 0 to z = _h, its caps fanned from the outline's centroid.
+inline Soup make_outline_prism(const std::vector<Vec3>& _outline, double _h) {
+  Soup s;
+  const int n = int(_outline.size());
+  Vec3 c = Vec3::Zero();
+  for (const auto& p : _outline) c += p / double(n);
+  for (int k = 0; k < 2; ++k)
+    for (const auto& p : _outline) s.v.emplace_back(p.x(), p.y(), k * _h);
+  const int cb = int(s.v.size());
+  s.v.emplace_back(c.x(), c.y(), 0);
+  s.v.emplace_back(c.x(), c.y(), _h);
+  for (int i = 0; i < n; ++i) {
+    const int j = (i + 1) % n;
+    s.f.push_back({i, j, n + j});
+    s.f.push_back({i, n + j, n + i});
+    s.f.push_back({cb, j, i});
+    s.f.push_back({cb + 1, n + i, n + j});
+  }
+  return s;
+}
+
+/// A stadium (slot) outline: two half circles of radius _r whose centres lie _l apart on the
+/// x axis, joined by straight sides; _n points per half circle.
+inline std::vector<Vec3> stadium_outline(double _r, double _l, int _n = 24) {
+  std::vector<Vec3> o;
+  for (int k = 0; k < 2; ++k)
+    for (int i = 0; i <= _n; ++i) {
+      const double a = -M_PI / 2 + M_PI * i / _n + k * M_PI;
+      const double cx = k == 0 ? _l / 2 : -_l / 2;
+      o.emplace_back(cx + _r * std::cos(a), _r * std::sin(a), 0);
+    }
+  return o;
+}
+
 /// Subdivided icosahedron projected on the sphere of radius _r around _c, outward.
 inline Soup make_sphere(int _levels = 3, double _r = 1.0, const Vec3& _c = Vec3(0, 0, 0)) {
   Soup s;

@@ -255,7 +255,7 @@ struct Heavy : hexcut::DefaultCutTraits {
   using Weights = hexcut::FixedWeightsT<5, 2>;
 };
 static_assert(std::is_same_v<HexCutterT<HexMesh, PlainDijkstra>::PathFinder, DijkstraPathFinder_for<DefaultWeights>>);
-static_assert(std::is_same_v<HexCutterT<HexMesh, Heavy>::PathFinder, AStarPathFinderT<FixedWeightsT<5, 2>>>);
+static_assert(std::is_same_v<HexCutterT<HexMesh, Heavy>::PathFinder, CostAStarPathFinderT<FixedWeightsT<5, 2>>>);
 static_assert(std::is_same_v<HexCutterT<HexMesh, Heavy>::FaceMatcher, RegionFaceMatcherT<FixedWeightsT<5, 2>>>);
 static_assert(HexCutterT<HexMesh, Heavy>::Weights::lambda() == 5.0 && HexCutterT<HexMesh, Heavy>::Weights::a() == 2.0);
 }  // namespace

@@ -266,6 +266,52 @@ TEST_CASE("general: two holes, one after the other, 2 h apart, and two tools in 
   }
 }
 
+// the paper's own A* search in place of the default exact-cost one
+struct PaperSearch : DefaultCutTraits { template <class W> using PathFinder = AStarPathFinderT<W>; };
+
+TEST_CASE("general: blind slots at an angle to the grid: the floor's concave crease is matched and valid") {
+  // plate 24x24x8 of [0,1]^2 x [0,1/3] (h = 1/24); stadium slots 6.4 h wide, 2.5 h between
+  // their centres, 4.6 h deep, rotated about z. Their floor loop is a closed concave crease
+  // with no NAGES point, curved at the ends. A path turning inside a floor or wall quad there
+  // puts three of its nodes on the loop; that hex cannot be opened by smoothing, and its
+  // corner pillow inverts against the crease. The default finder never turns inside a quad
+  // while a path without such a turn exists. (Measured at 31dc03d, where paths could turn
+  // inside a quad wherever the loop bends 0.2 rad: slots at 11 and 32 degrees ended invalid,
+  // the one at 49 degrees valid with SJ min 0.147 after unmatching; now all four at 0.37-0.40.)
+  const double h = 1.0 / 24;
+  MeshData grid = make_grid(24, 24, 8, Vec3(0, 0, 0), Vec3(1, 1, 1.0 / 3));
+  auto slot = [&](double _phi) {
+    auto s = hexcut_test::make_outline_prism(hexcut_test::stadium_outline(3.2 * h, 2.5 * h), 1.0);
+    return hexcut_test::to_mesh(transformed(s, rot_z(_phi), Vec3(0.52, 0.47, 1.0 / 3 - 4.6 * h)));
+  };
+  int valid_default = 0, valid_paper = 0;
+  const double angles[] = {11, 32, 49, 71};
+  for (double phi : angles) {
+    ToolMesh tool = slot(phi);
+    CutOptions o;
+    o.throw_if_invalid = false;
+    HexMesh m = to_mesh(grid);
+    HexCutter<> cutter(DefaultWeights{}, o);
+    const CutReport& r = cutter.cut(m, tool);
+    const Verdict v = judge(m, tool);
+    const bool ok = r.valid && v.inverted == 0 && v.inside == 0 && v.open_edges == 0;
+    valid_default += ok;
+    CHECK(ok);
+    CHECK(v.min_sj > 0.2);
+    // the features stay matched: nothing was unmatched
+    for (const auto& e : r.relaxed) CHECK((e.step == "widen" || e.step == "loosen"));
+    HexMesh mp = to_mesh(grid);
+    HexCutterT<HexMesh, PaperSearch> paper(DefaultWeights{}, o);
+    const CutReport& rp = paper.cut(mp, tool);
+    const Verdict vp = judge(mp, tool);
+    valid_paper += rp.valid && vp.inverted == 0 && vp.inside == 0 && vp.open_edges == 0 && vp.min_sj > 0.2;
+    MESSAGE("blind slot at " << phi << " deg: default valid " << ok << " SJ min " << v.min_sj << " relaxed " << r.relaxed.size()
+                             << "; paper's A*: valid " << rp.valid << " SJ min " << vp.min_sj);
+  }
+  CHECK(valid_default == 4);
+  CHECK(valid_default >= valid_paper);
+}
+
 TEST_CASE("general: a void between the nodes of one hex is refused, not ignored") {
   HexMesh m = to_mesh(make_grid(3, 3, 3));
   ToolMesh t = hexcut_test::to_mesh(hexcut_test::make_cube(Vec3(0.45, 0.45, 0.45), Vec3(0.55, 0.55, 0.55)));

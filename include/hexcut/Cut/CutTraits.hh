@@ -13,6 +13,7 @@
 /// adds the CGAL one, so code that brings its own kernel never compiles CGAL.
 #include <hexcut/Cut/FaceMatching.hh>
 #include <hexcut/Path/AStarPathFinderT.hh>
+#include <hexcut/Path/CostAStarPathFinderT.hh>
 #include <hexcut/Path/DijkstraPathFinder.hh>
 #include <hexcut/Quality/ScaledJacobian.hh>
 #include <hexcut/Weights/Weights.hh>
@@ -26,10 +27,12 @@ struct DijkstraPathFinder_for : DijkstraPathFinder {
   explicit DijkstraPathFinder_for(const W&) {}
 };
 
-/// Everything but the kernel, with the paper's choices.
+/// Everything but the kernel: the paper's face matching and weights; its A* terms, summed
+/// along the path and searched exactly (CostAStarPathFinderT.hh says why; the paper's own
+/// search is AStarPathFinderT, one `using` away).
 struct CutTraitsBase {
   using Weights = DefaultWeights;
-  template <class W> using PathFinder = AStarPathFinderT<W>;
+  template <class W> using PathFinder = CostAStarPathFinderT<W>;
   template <class W> using FaceMatcher = RegionFaceMatcherT<W>;
   using Quality = ScaledJacobian;
 };

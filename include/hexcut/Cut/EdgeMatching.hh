@@ -1,7 +1,7 @@
 #pragma once
 /// \file EdgeMatching.hh
 /// Stage 2b: each NAGES edge gets a path of mesh edges between its matched end nodes, found by
-/// the PathFinder policy (A* by default). Intersection lines (il) run on the rim of the cut
+/// the PathFinder policy (the exact-cost A* by default). Intersection lines (il) run on the rim of the cut
 /// surface; tool feature edges (ge) across it. A node belongs to one curve only, except the
 /// end nodes shared at junctions. Path nodes are spread along the curve by arc length in the
 /// proportions of the original path, so they keep their spacing.
@@ -90,7 +90,7 @@ void match_edges(const Mesh& _m, const BoundaryModelT<Mesh>& _bm, const Nages& _
     r.from = from;
     r.to = to;
     r.h = _bm.h;
-    // tool edges may not turn inside a quad; if that leaves no path, allow it
+    // tool edges may not turn inside a quad (PathGraph::node_faces); if that leaves no path, allow it
     G.node_faces = _N.edges[ei].kind == NagesKind::ge ? &_Q.node_quads : nullptr;
     auto path = _finder.find(G, r);
     if (path.empty() && G.node_faces) { G.node_faces = nullptr; path = _finder.find(G, r); }

@@ -50,9 +50,8 @@ public:
         // the whole curve with one short edge
         if (nb == _r.to && L - s[o] > win) continue;
         auto pr = C.project_near(_g.pos[nb], s[o], win);
-        // Turning inside a quad puts three of its nodes on the curve: fine where the curve
-        // itself turns that much (a circle a few cells wide), flat where it is straight.
-        if (_g.turns_in_face(parent[o], o, nb) && C.tangent(s[parent[o]]).dot(C.tangent(pr.s)) > std::cos(0.2)) continue;
+        // no turn inside a quad (PathGraph::node_faces)
+        if (_g.turns_in_face(parent[o], o, nb)) continue;
         double gn = g[o] + std::abs(pr.s - s[o]) + _g.extra(e);
         if (gn < g[nb]) {
           g[nb] = gn;

@@ -20,7 +20,9 @@ struct PathGraph {
   std::vector<double> edge_extra;                     ///< per edge id: added cost (empty = none)
   /// per node: the quads around it (null = no faces known). When given, a path may not turn
   /// inside a quad (three consecutive path nodes on one quad): once on the curve, such a quad
-  /// would have three nodes on a line.
+  /// has three nodes on it, a corner near 180 degrees that no smoothing opens (where the curve
+  /// bends, the quad's hex is then left to a corner pillow, which fails at a concave crease
+  /// such as a blind floor). Edge matching drops the faces only when no path obeys the rule.
   const std::vector<std::vector<int>>* node_faces = nullptr;
   bool usable(int _n) const { return !blocked[_n]; }
   double extra(int _e) const { return edge_extra.empty() ? 0.0 : edge_extra[_e]; }
