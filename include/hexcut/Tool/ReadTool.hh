@@ -229,8 +229,8 @@ inline double tool_parse_coord(const std::string& _path, int _line, const std::s
   return x;
 }
 
-/// A polygon surface parsed by the project's own OFF and OBJ readers.
-struct ObjData {
+/// A polygon surface as the project's own OFF, OBJ and PLY readers parse it.
+struct PolygonSoup {
   std::vector<Vec3> vertices;
   std::vector<std::vector<long>> faces;  ///< 0-based vertex indices
 };
@@ -239,7 +239,7 @@ struct ObjData {
 /// lines in double precision, "n i0 .. i(n-1) [colour...]" face lines with 3 <= n and every
 /// index in range. `_ascii` is false for "OFF BINARY", which is left to OpenMesh (its
 /// counts checked here first). Homogeneous (4OFF) and n-dimensional (nOFF) files are refused.
-inline ObjData parse_off(const std::string& _path, const std::string& _data, bool& _ascii) {
+inline PolygonSoup parse_off(const std::string& _path, const std::string& _data, bool& _ascii) {
   auto lines = tool_token_lines(_data, true);
   _ascii = false;
   if (lines.empty()) throw IoError(_path, "", "empty file (only comments or white space)");
@@ -281,7 +281,7 @@ inline ObjData parse_off(const std::string& _path, const std::string& _data, boo
                   "truncated OFF: header announces " + std::to_string(nv) + " vertices and " +
                       std::to_string(nf) + " faces, the file has " + std::to_string(lines.size() - li) +
                       " data lines");
-  ObjData d;
+  PolygonSoup d;
   d.vertices.reserve(std::size_t(nv));
   for (long i = 0; i < nv; ++i) {
     const auto& l = lines[li + std::size_t(i)];
@@ -323,8 +323,8 @@ inline ObjData parse_off(const std::string& _path, const std::string& _data, boo
 /// without a usable vertex reference): "v x y z" in double precision and "f a b c ..." with
 /// references "i", "i/t", "i//n" or "i/t/n", negative ones counting back from the vertices
 /// read so far. Every other line (vt, vn, g, o, s, usemtl, l, ...) is skipped.
-inline ObjData parse_obj(const std::string& _path, const std::string& _data) {
-  ObjData d;
+inline PolygonSoup parse_obj(const std::string& _path, const std::string& _data) {
+  PolygonSoup d;
   std::vector<int> face_line;
   for (auto& l : tool_token_lines(_data, true)) {
     const std::string at = "line " + std::to_string(l.first);
@@ -363,7 +363,7 @@ inline ObjData parse_obj(const std::string& _path, const std::string& _data) {
 /// count): ASCII and binary (both byte orders), elements in any order, every count bounded by
 /// the bytes or words left. Takes x, y, z of "vertex" (in double precision) and the list
 /// "vertex_indices" (or "vertex_index") of "face"; everything else is read past.
-inline ObjData parse_ply(const std::string& _path, const std::string& _data) {
+inline PolygonSoup parse_ply(const std::string& _path, const std::string& _data) {
   auto lines = tool_token_lines(_data, false);
   if (lines.empty() || lines[0].second[0] != "ply")
     throw IoError(_path, "line 1", "not a PLY file (no 'ply' magic)");
@@ -473,7 +473,7 @@ inline ObjData parse_ply(const std::string& _path, const std::string& _data) {
   auto items_left = [&](const std::string& _t) {
     return ascii ? words.size() - wi : (_data.size() - pos) / type_size(_t);
   };
-  ObjData d;
+  PolygonSoup d;
   std::size_t n_vertex = 0;
   bool have_vertex = false;
   for (const Elem& e : elems) {
@@ -567,7 +567,7 @@ inline ToolMesh read_tool_data(const std::string& _path, const std::string& data
     throw IoError(_path, "", "empty file (only white space)");
   // OpenMesh parses OFF/OBJ/PLY coordinates as float: keep the file's doubles (also catches NaN
   // by line number, and junk headers OpenMesh would choke on).
-  detail::ObjData own;       // OBJ and ASCII OFF: parsed here, OpenMesh never sees them
+  detail::PolygonSoup own;       // OBJ and ASCII OFF: parsed here, OpenMesh never sees them
   bool own_parse = false;
   if (fmt == "OFF") {
     own = detail::parse_off(_path, data, own_parse);
