@@ -1,8 +1,10 @@
 // hexcut-info MESH [TOOL] [--json]
 //
-// Counts, bounding box, mean edge length h and scaled Jacobian statistics of a hex mesh; for a
+// Counts, bounding box, mean edge length h, scaled Jacobian statistics and histogram (a row for
+// inverted and one for degenerate hexes, 20 bins on (0, 1]) of a hex mesh; for a
 // tool surface also its closedness, feature curves and corners. Bad input: exit 2, one line.
 #include <hexcut/hexcut.hh>
+#include <algorithm>
 #include <cstdio>
 #include <string>
 
@@ -71,6 +73,31 @@ int main(int argc, char** argv) {
       std::printf("  bbox [%g %g %g] - [%g %g %g], mean edge length h = %.6g\n", lo.x(), lo.y(), lo.z(), hi.x(), hi.y(), hi.z(), h);
       std::printf("  scaled Jacobian: avg %.6f std %.6f min %.6f max %.6f, %zu below 0.2, %zu inverted, %zu degenerate\n", st.avg,
                   st.std, st.min, st.max, st.below_0_2, st.inverted, st.degenerate);
+      // scaled Jacobian histogram: a row for inverted (<= 0) and degenerate hexes, 20 bins on (0, 1]
+      {
+        std::vector<double> positive;
+        std::size_t inverted = 0, degenerate = 0;
+        for (double q : sj) {
+          if (q > 1e29) ++degenerate;
+          else if (!(q > 0)) ++inverted;
+          else positive.push_back(std::min(q, 1.0));  // 1 + an ulp of round-off is 1
+        }
+        const auto bins = hexcut::histogram(positive, 20, 0.0, 1.0);
+        std::size_t most = std::max(inverted, degenerate);
+        for (std::size_t b : bins) most = std::max(most, b);
+        auto row = [&](const std::string& _label, std::size_t _n) {
+          const int bar = most ? int((40 * _n + most - 1) / most) : 0;
+          std::printf("    %-16s %9zu%s%s\n", _label.c_str(), _n, bar ? " " : "", std::string(std::size_t(bar), '#').c_str());
+        };
+        std::printf("  scaled Jacobian histogram (20 bins on [0, 1]):\n");
+        row("inverted (<= 0)", inverted);
+        row("degenerate", degenerate);
+        for (int i = 0; i < 20; ++i) {
+          char label[32];
+          std::snprintf(label, sizeof label, "%s%.2f, %.2f%s", i ? "[" : "(", i * 0.05, (i + 1) * 0.05, i == 19 ? "]" : ")");
+          row(label, bins[std::size_t(i)]);
+        }
+      }
       const hexcut::InputHexCheck check = hexcut::check_input_hexes(d);
       if (!check.mirrored.empty())
         std::printf("  %zu mirrored hexes (bottom and top quads swapped; hexcut reorients them), the first is %zu\n",

@@ -224,6 +224,10 @@ try_info mesh_mirrored_hex 0 "$in/mirrored_hex.vtk"
 # hexcut-info says what hexcut does with a mirrored hex: reorient it, not refuse the mesh
 grep -q "1 mirrored hexes" "$tmp/mesh_mirrored_hex.info.out" || { echo "hexcut-info does not report the mirrored hex"; failed=$((failed + 1)); }
 ! grep -q "refuses" "$tmp/mesh_mirrored_hex.info.out" || { echo "hexcut-info says a mirrored-only mesh is refused"; failed=$((failed + 1)); }
+# its histogram: 22 rows (inverted, degenerate, 20 bins) holding every hex once, the mirrored one inverted
+hist=$(awk '/histogram/ {on = 1; next} on && /^    / {n = $NF ~ /^#+$/ ? $(NF - 1) : $NF; rows++; sum += n; if ($1 == "inverted") inv = n} END {print rows, sum, inv}' "$tmp/mesh_mirrored_hex.info.out")
+nhex=$(awk '{print $2; exit}' "$tmp/mesh_mirrored_hex.info.out")
+[ "$hist" = "22 $nhex 1" ] || { echo "hexcut-info histogram rows, total, inverted: $hist (want 22 $nhex 1)"; failed=$((failed + 1)); }
 try_cut_notice mesh_mirrored_hex "$in/mirrored_hex.vtk" "$T" 7 mirrored
 try_cut_notice mesh_two_blocks_one_swallowed "$in/two_blocks.vtk" "$in/misses.stl" 8 swallows
 for m in empty truncated garbage nan out_of_range repeated tetra; do
