@@ -3,7 +3,8 @@
 // Cuts an all-hex mesh (.vtk legacy or .msh) by closed triangulated tools (.stl .off .obj .ply),
 // one after the other: the output is mesh minus tools, whose new boundary matches the tools'
 // corners, edges and faces.
-// Exit codes: 0 a valid mesh was written; 2 bad input, usage or paths, or a failed write (one
+// Exit codes: 0 a valid mesh was written; 1 it was, but its least scaled Jacobian is below
+// --min-sj; 2 bad input, usage or paths, or a failed write (one
 // line on stderr, no file replaced); 3 no valid mesh could be reached (one line naming where; no output file unless
 // --keep-invalid, which writes it with the bad hexes flagged in the cell array hexcut_invalid).
 #include <hexcut/Cut/WriteNages.hh>
@@ -15,6 +16,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <unistd.h>
 
 namespace {
 
@@ -28,6 +30,7 @@ struct Args {
   int sweeps = -1;
   double delete_depth = -1;
   double thin_wall = -1;
+  double min_sj = -1;  ///< --min-sj: exit 1 when the output's least scaled Jacobian is below it
 };
 
 const char* const help_text =
@@ -52,6 +55,8 @@ const char* const help_text =
     "  --delete-depth D     a hex goes when a node lies deeper than D h in a tool (default 0.05)\n"
     "  --thin-wall W        ... but stays when its centre lies in a wall thinner than W h between\n"
     "                       two tool faces (default 2; 0 turns it off)\n"
+    "  --min-sj Q           exit 1 (the output still written) when its least scaled Jacobian\n"
+    "                       is below Q, 0 to 1\n"
     "  --no-relax           no validity fallback (the report then shows the first result)\n"
     "  --keep-invalid       write OUTPUT even when no valid mesh was reached, the bad hexes\n"
     "                       flagged in the cell array hexcut_invalid (still exit 3)\n"
@@ -60,8 +65,10 @@ const char* const help_text =
     "  --version, -h/--help\n"
     "Output paths may not name an input or each other; every file is written under a temporary\n"
     "name and renamed only when all of them are complete.\n"
-    "Exit codes: 0 a valid mesh was written; 2 bad input, bad usage or a failed write (one line\n"
-    "on stderr, no file replaced); 3 no valid mesh could be reached (one line naming where).\n"
+    "Exit codes: 0 a valid mesh was written; 1 it was, but below --min-sj (one line); 2 bad\n"
+    "input, bad usage or a failed write (one line on stderr, no file replaced); 3 no valid mesh\n"
+    "could be reached (one line naming where).\n"
+    "On a terminal, runs longer than a second print each stage and the time since the start.\n"
     "HEXCUT_DEBUG=1 prints the matching and the bad hexes on stderr.\n";
 
 [[noreturn]] void usage_error(const std::string& _msg) {
@@ -103,6 +110,10 @@ Args parse(int argc, char** argv) {
     } else if (s == "--smooth-sweeps") a.sweeps = int(number("--smooth-sweeps", value()));
     else if (s == "--delete-depth") a.delete_depth = number("--delete-depth", value());
     else if (s == "--thin-wall") a.thin_wall = number("--thin-wall", value());
+    else if (s == "--min-sj") {
+      a.min_sj = number("--min-sj", value());
+      if (a.min_sj > 1) usage_error("--min-sj needs a number from 0 to 1, got '" + std::string(argv[i]) + "'");
+    }
     else if (s == "--binary") a.binary = true;
     else if (s == "--quiet" || s == "-q") a.quiet = true;
     else if (s == "-h" || s == "--help") {
@@ -124,6 +135,8 @@ Args parse(int argc, char** argv) {
 }
 
 namespace fs = std::filesystem;
+
+
 
 // Two names for one file: the same inode when both exist (hard and symbolic links included),
 // else the same normalised absolute path.
@@ -187,6 +200,7 @@ struct CliTraits : hexcut::DefaultCutTraits {
 }  // namespace
 
 int main(int argc, char** argv) {
+  const auto t_start = std::chrono::steady_clock::now();
   Args args = parse(argc, argv);
   check_paths(args);
   hexcut::remove_temp_files_on_signal();  // an interrupted run leaves no *.tmp-XXXXXX
@@ -236,8 +250,13 @@ int main(int argc, char** argv) {
     if (args.sweeps >= 0) opt.smoothing.max_sweeps = args.sweeps;
     if (args.delete_depth >= 0) opt.delete_depth = args.delete_depth;
     if (args.thin_wall >= 0) opt.thin_wall = args.thin_wall;
-    if (!args.quiet && mesh.n_cells() >= 50000)
-      opt.on_stage = [](const std::string& s) { std::fprintf(stderr, "hexcut: %s...\n", s.c_str()); };
+    // progress on a terminal: each stage with the time since the start, once the run has taken
+    // a second (scripts reading stderr keep their one line)
+    if (!args.quiet && isatty(2))
+      opt.on_stage = [t_start](const std::string& s) {
+        const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+        if (el >= 1.0) std::fprintf(stderr, "hexcut: %.1f s: %s\n", el, s.c_str());
+      };
     // several tools: one cut after the other, each on the result of the one before
     hexcut::CutReport rep;
     bool changed = false;
@@ -300,6 +319,11 @@ int main(int argc, char** argv) {
       std::printf("hexcut: %zu -> %zu hexes, scaled Jacobian min %.3f avg %.3f, %zu inverted, %zu relaxed, %.2f s\n",
                   rep.n_hex_in, rep.n_hex_out, rep.quality.min, rep.quality.avg, rep.quality.inverted, rep.relaxed.size(),
                   rep.seconds_total);
+    if (args.min_sj >= 0 && !args.output.empty() && rep.quality.count > 0 && rep.quality.min < args.min_sj) {
+      std::fprintf(stderr, "hexcut: the least scaled Jacobian %.4g is below --min-sj %g (%s written)\n", rep.quality.min,
+                   args.min_sj, args.output.c_str());
+      return 1;
+    }
     return 0;
   } catch (const std::exception& e) {
     // the commit group has removed the temporaries; no file was replaced

@@ -9,7 +9,8 @@
 #     (/dev/zero, a FIFO): exit 2, one line;
 #  3. a run that fails at its last write (a report whose temporary cannot be created) leaves
 #     the earlier -o file untouched and no *.tmp-* file;
-#  4. a good run writes -o, --report and --nages, and leaves no *.tmp-* file.
+#  4. a good run writes -o, --report and --nages, and leaves no *.tmp-* file;
+#  5. --min-sj above the output's least scaled Jacobian: exit 1, output written, one line.
 # Prints one line per check; exits 0 iff every check passed.
 set -uo pipefail
 cut=${1:?usage: paths_cli.sh HEXCUT DATA_DIR}
@@ -62,4 +63,13 @@ else bad "failed report write keeps the earlier -o, no temporaries" "rc $rc, out
 rm -f out.vtk
 if "$cut" in.vtk tool.stl -o out.vtk --report r.json --nages n.vtk -q && [[ -s out.vtk && -s r.json && -s n.vtk ]] && ! ls ./*.tmp* >/dev/null 2>&1; then ok "good run writes all three, no temporaries"
 else bad "good run writes all three, no temporaries" "missing output or temporary left"; fi
+# 5. --min-sj: below it the output is still written and the run exits 1 with one line
+rm -f out.vtk
+err=$("$cut" in.vtk tool.stl -o out.vtk -q --min-sj 1 2>&1); rc=$?
+if [[ $rc -eq 1 && -s out.vtk && $(printf '%s\n' "$err" | grep -c .) -eq 1 && "$err" == *"below --min-sj 1"* ]]; then ok "--min-sj 1: exit 1, output written, one line"
+else bad "--min-sj 1: exit 1, output written, one line" "rc $rc: $err"; fi
+rm -f out.vtk
+if "$cut" in.vtk tool.stl -o out.vtk -q --min-sj 0.2 && [[ -s out.vtk ]]; then ok "--min-sj 0.2: exit 0"
+else bad "--min-sj 0.2: exit 0" "rc $?"; fi
+refuse "--min-sj above 1"            "from 0 to 1"        in.vtk tool.stl -o out2.vtk --min-sj 1.5
 exit $fail
