@@ -104,6 +104,20 @@ inline std::vector<Vec3> stadium_outline(double _r, double _l, int _n = 24) {
   return o;
 }
 
+/// A rectangle _a x _b centred on the origin with its corners rounded to radius _r (convex,
+/// counter-clockwise), _n points per quarter circle.
+inline std::vector<Vec3> rounded_rectangle_outline(double _a, double _b, double _r, int _n = 12) {
+  std::vector<Vec3> o;
+  const double cx[4] = {_a / 2 - _r, -_a / 2 + _r, -_a / 2 + _r, _a / 2 - _r};
+  const double cy[4] = {_b / 2 - _r, _b / 2 - _r, -_b / 2 + _r, -_b / 2 + _r};
+  for (int k = 0; k < 4; ++k)
+    for (int i = 0; i <= _n; ++i) {
+      const double t = M_PI / 2 * (k + double(i) / _n);
+      o.emplace_back(cx[k] + _r * std::cos(t), cy[k] + _r * std::sin(t), 0);
+    }
+  return o;
+}
+
 /// Subdivided icosahedron projected on the sphere of radius _r around _c, outward.
 inline Soup make_sphere(int _levels = 3, double _r = 1.0, const Vec3& _c = Vec3(0, 0, 0)) {
   Soup s;

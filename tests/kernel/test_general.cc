@@ -312,6 +312,58 @@ TEST_CASE("general: blind slots at an angle to the grid: the floor's concave cre
   CHECK(valid_default >= valid_paper);
 }
 
+TEST_CASE("general: a pocket with vertical fillets is valid; its floor loop, bends included, near the mesh") {
+  // plate 20^3 of [0,1]^3 (h = 0.05); a pocket 7.8 h x 9 h, 2.6 h deep, rotated 68 degrees,
+  // its vertical edges rounded to 2.6 h. The floor loop bends by 90 degrees within 4 h at each
+  // corner. The cut must be valid with SJ min > 0.2. Exactness at the bends is not reached yet:
+  // a path that may not turn inside a quad spans a bend with few nodes, and the smoother's
+  // chord check (no move leaves the edges of a curve node more than 0.08 h off the curve and
+  // worse than before) cannot add nodes. Measured: 0.090 h at f48db6f, 0.103 h with the chord
+  // check (which gains 7 of 156 family cases); reported by a WARN until it is below 0.1 h.
+  const double h = 0.05;
+  MeshData grid = make_grid(20, 20, 20);
+  const auto outline = hexcut_test::rounded_rectangle_outline(7.8 * h, 9.0 * h, 2.6 * h);
+  auto prism = hexcut_test::make_outline_prism(outline, 1.0);
+  const Vec3 at(0.53, 0.46, 1.0 - 2.6 * h);
+  ToolMesh tool = hexcut_test::to_mesh(transformed(prism, rot_z(68), at));
+  HexMesh m = to_mesh(grid);
+  CutOptions o;
+  o.throw_if_invalid = false;
+  HexCutter<> cutter(DefaultWeights{}, o);
+  const CutReport& r = cutter.cut(m, tool);
+  REQUIRE(r.valid);
+  const Verdict v = judge(m, tool);
+  CHECK(v.inverted == 0);
+  CHECK(v.inside == 0);
+  CHECK(v.min_sj > 0.2);
+  // the floor loop, sampled every 0.05 h, against the boundary edges
+  std::vector<std::pair<Vec3, Vec3>> segs;
+  for (EdgeHandle e : m.edges())
+    if (m.is_boundary(e)) segs.emplace_back(m.point(m.edge_vertices(e)[0]), m.point(m.edge_vertices(e)[1]));
+  double worst = 0;
+  std::size_t worst_at = 0;
+  const Eigen::Matrix3d R = rot_z(68);
+  for (std::size_t i = 0; i < outline.size(); ++i) {
+    const Vec3 a = R * outline[i] + at, b = R * outline[(i + 1) % outline.size()] + at;
+    const int n = std::max(1, int(std::ceil((b - a).norm() / (0.05 * h))));
+    for (int k = 0; k < n; ++k) {
+      const Vec3 p = a + (b - a) * (double(k) / n);
+      double d = 1e300;
+      for (const auto& [s0, s1] : segs) {
+        const Vec3 ab = s1 - s0;
+        const double t = std::clamp((p - s0).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+        d = std::min(d, (p - (s0 + t * ab)).norm());
+      }
+      if (d > worst) { worst = d; worst_at = i; }
+    }
+  }
+  CHECK(worst < 0.2 * h);  // the evaluator's d_edges failures on bends were 0.11-0.15 h
+  WARN(worst < 0.1 * h);
+  MESSAGE("filleted pocket: floor loop within " << worst / h << " h of the boundary edges (worst on outline segment "
+                                                << worst_at << " of " << outline.size() << "), SJ min " << v.min_sj
+                                                << ", relaxed " << r.relaxed.size());
+}
+
 TEST_CASE("general: a void between the nodes of one hex is refused, not ignored") {
   HexMesh m = to_mesh(make_grid(3, 3, 3));
   ToolMesh t = hexcut_test::to_mesh(hexcut_test::make_cube(Vec3(0.45, 0.45, 0.45), Vec3(0.55, 0.55, 0.55)));

@@ -264,6 +264,32 @@ private:
     if (!region_.empty()) r.mean = sum / double(region_.size());
     return r;
   }
+  /// Whether moving curve node v to p (parameter _c.s) makes its edges to neighbours on the
+  /// same curve leave the curve by more than near_curve_tol x h, and by more than they do now
+  /// (the worse of them, so a move that evens out two long chords stays allowed). A node
+  /// slides along its curve to better its hexes; spread too far from its neighbour, the edge
+  /// between them cuts the bend (a chord's middle is where it leaves a curve most).
+  bool chord_worse(int _v, const NodeConstraint& _c, const Vec3& _p) const {
+    const Curve& C = N_.edges[_c.id].curve;
+    const double tol = near_curve_tol * bm_.h;
+    auto off = [&](const Vec3& a, double sa, const Vec3& b, double sb) {
+      const Vec3 m = C.at(C.normalize(sa + 0.5 * C.delta(sa, sb)));
+      const Vec3 ab = b - a;
+      const double l2 = ab.squaredNorm();
+      const double t = l2 > 0 ? std::clamp((m - a).dot(ab) / l2, 0.0, 1.0) : 0.0;
+      return (m - (a + t * ab)).norm();
+    };
+    const VertexHandle vh(_v);
+    double now = 0, after = 0;
+    for (EdgeHandle e : m_.vertex_edges(vh)) {
+      const VertexHandle w = m_.edge_other(e, vh);
+      const NodeConstraint& cw = c_[w.idx()];
+      if (cw.kind != NodeConstraint::ToolCurve || cw.id != _c.id) continue;
+      now = std::max(now, off(m_.point(vh), c_[_v].s, m_.point(w), cw.s));
+      after = std::max(after, off(_p, _c.s, m_.point(w), cw.s));
+    }
+    return after > tol && after > now;
+  }
   /// Node v moved for good: refresh the cached quality of its hexes.
   void accept(VertexHandle _v) {
     for (CellHandle c : m_.vertex_cells(_v)) cell_q_[c.idx()] = cell_quality(m_.cell_points(c));
@@ -277,6 +303,7 @@ private:
     if (!p.allFinite() || (p - start_[_v]).squaredNorm() > max_travel_sq_) return false;
     Vec3 old = m_.point(vh);
     if ((p - old).squaredNorm() < 1e-24 * bm_.h * bm_.h) return false;
+    if (c.kind == NodeConstraint::ToolCurve && chord_worse(_v, c, p)) return false;
     m_.set_point(vh, p);
     auto nw = local(vh);
     // better: a higher minimum, or the same minimum and a clearly higher sum (tiny gains on
