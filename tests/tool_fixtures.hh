@@ -69,13 +69,15 @@ inline Soup make_prism(int _n, double _r = 1.0, double _h = 1.0) {
   return s;
 }
 
-/// The prism over a convex outline in the plane z = 0 (counter-clockwise seen from +z), from
-/// z = 0 to z = _h, its caps fanned from the outline's centroid.
-inline Soup make_outline_prism(const std::vector<Vec3>& _outline, double _h) {
+/// The prism over an outline in the plane z = 0 (counter-clockwise seen from +z), from
+/// z = 0 to z = _h, its caps fanned from the outline's centroid, or from _fan when the outline
+/// is star-shaped only from there.
+inline Soup make_outline_prism(const std::vector<Vec3>& _outline, double _h, const Vec3* _fan = nullptr) {
   Soup s;
   const int n = int(_outline.size());
   Vec3 c = Vec3::Zero();
   for (const auto& p : _outline) c += p / double(n);
+  if (_fan) c = *_fan;
   for (int k = 0; k < 2; ++k)
     for (const auto& p : _outline) s.v.emplace_back(p.x(), p.y(), k * _h);
   const int cb = int(s.v.size());
@@ -101,6 +103,30 @@ inline std::vector<Vec3> stadium_outline(double _r, double _l, int _n = 24) {
       const double cx = k == 0 ? _l / 2 : -_l / 2;
       o.emplace_back(cx + _r * std::cos(a), _r * std::sin(a), 0);
     }
+  return o;
+}
+
+/// The outline of two overlapping discs (centres _ca, _cb in the plane z = 0): the arc of A
+/// outside B, then the arc of B outside A, _n points each, counter-clockwise. `_cusp_mid`
+/// receives the middle of the two cusps, from which the union is star-shaped (it lies in both).
+inline std::vector<Vec3> two_disc_outline(const Vec3& _ca, double _ra, const Vec3& _cb, double _rb, int _n, Vec3* _cusp_mid) {
+  const Vec3 u = (_cb - _ca).normalized(), w(-u.y(), u.x(), 0);
+  const double d = (_cb - _ca).norm(), a = (d * d + _ra * _ra - _rb * _rb) / (2 * d);
+  const double hc = std::sqrt(_ra * _ra - a * a);
+  const Vec3 P = _ca + a * u + hc * w, Q = _ca + a * u - hc * w;
+  if (_cusp_mid) *_cusp_mid = 0.5 * (P + Q);
+  auto angle = [](const Vec3& c, const Vec3& p) { return std::atan2(p.y() - c.y(), p.x() - c.x()); };
+  std::vector<Vec3> o;
+  auto arc = [&](const Vec3& c, double r, const Vec3& from, const Vec3& to) {
+    double t0 = angle(c, from), t1 = angle(c, to);
+    while (t1 <= t0) t1 += 2 * M_PI;
+    for (int i = 0; i < _n; ++i) {
+      const double t = t0 + (t1 - t0) * i / _n;
+      o.emplace_back(c.x() + r * std::cos(t), c.y() + r * std::sin(t), 0);
+    }
+  };
+  arc(_ca, _ra, P, Q);
+  arc(_cb, _rb, Q, P);
   return o;
 }
 

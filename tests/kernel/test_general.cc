@@ -312,6 +312,51 @@ TEST_CASE("general: blind slots at an angle to the grid: the floor's concave cre
   CHECK(valid_default >= valid_paper);
 }
 
+TEST_CASE("general: two overlapping blind holes: the floor arcs whose ends nearly meet get their paths") {
+  // plate 24x24x8 of [0,1]^2 x [0,1/3] (h = 1/24); one blind pocket 4.8 h deep over two
+  // overlapping discs (r 3.3 h and 2.9 h) that leave a narrow spike of material (27 or 40
+  // degrees) between them, rotated about z. Each disc's floor arc runs from one cusp round to
+  // the other, and the two cusps lie 1.4-1.9 h apart. Searched in one piece, the nodes near the
+  // far cusp were reached first from the near one, the short way, and closed with the wrong
+  // arc length: both floor arcs had no path in all six (measured at 370660a), the floor and
+  // wall regions merged. Now each is searched again in two legs; curves still without a path
+  // are said in the report (`no_path`), as many as match_edges counts.
+  const double h = 1.0 / 24;
+  MeshData grid = make_grid(24, 24, 8, Vec3(0, 0, 0), Vec3(1, 1, 1.0 / 3));
+  std::size_t ge_failed = 0, il_failed = 0;
+  for (double alpha : {27.0, 40.0})
+    for (double phi : {10.0, 37.0, 64.0}) {
+      const double ra = 3.3 * h, rb = 2.9 * h;
+      const double d = std::sqrt(ra * ra + rb * rb + 2 * ra * rb * std::cos(alpha * M_PI / 180));
+      Vec3 mid;
+      auto outline = hexcut_test::two_disc_outline(Vec3(-0.45 * d, 0, 0), ra, Vec3(0.55 * d, 0, 0), rb, 48, &mid);
+      auto s = hexcut_test::make_outline_prism(outline, 1.0, &mid);
+      ToolMesh tool = hexcut_test::to_mesh(transformed(s, rot_z(phi), Vec3(0.5, 0.5, 1.0 / 3 - 4.8 * h)));
+      CutOptions o;
+      o.throw_if_invalid = false;
+      o.relax.enabled = false;  // matching is under test here, not the narrow spike's validity
+      HexMesh m = to_mesh(grid);
+      HexCutter<> cutter(DefaultWeights{}, o);
+      const CutReport& r = cutter.cut(m, tool);
+      REQUIRE(cutter.nages().edges.size() == 6);  // 2 floor arcs, 2 rim arcs, 2 vertical cusp edges
+      std::size_t said = 0, ge = 0;
+      for (const auto& e : r.relaxed) {
+        if (e.step != "no_path") continue;
+        ++said;
+        REQUIRE(e.id >= 0);
+        ge += cutter.nages().edges[std::size_t(e.id)].kind == NagesKind::ge;
+      }
+      CHECK(said == stage_count(r, "match_edges", "failed"));
+      CHECK(ge == 0);
+      ge_failed += ge;
+      il_failed += said - ge;
+      MESSAGE("spike " << alpha << " deg at " << phi << " deg: curves without a path " << said << " (tool edges " << ge
+                       << ")");
+    }
+  CHECK(ge_failed == 0);
+  MESSAGE("rim arcs without a path: " << il_failed << " of 12");
+}
+
 TEST_CASE("general: a pocket with vertical fillets is valid; its floor loop, bends included, near the mesh") {
   // plate 20^3 of [0,1]^3 (h = 0.05); a pocket 7.8 h x 9 h, 2.6 h deep, rotated 68 degrees,
   // its vertical edges rounded to 2.6 h. The floor loop bends by 90 degrees within 4 h at each

@@ -7,9 +7,20 @@
 /// proportions of the original path, so they keep their spacing.
 #include <hexcut/Cut/Matching.hh>
 #include <hexcut/Path/PathGraph.hh>
+#include <algorithm>
 #include <chrono>
 
 namespace hexcut {
+
+/// Knobs of edge matching.
+struct EdgeMatchOptions {
+  /// Half-width (x h) of the arc-length window a path node is projected in, and how near the
+  /// far end of its curve a path may step onto the goal. The cut surface lies within a cell
+  /// or two of the tool; 4 h covers that with room for a path that detours round a taken node.
+  double search_window = 4.0;
+  /// Rounds of re-matching, failed curves first, when a curve is left without a path.
+  int rematch_rounds = 3;
+};
 
 namespace detail {
 /// Nearest free node to _p among those _ok accepts.
@@ -26,12 +37,13 @@ int nearest_node(const Mesh& _m, const CutSurface& _Q, const MatchState& _S, con
 }
 }  // namespace detail
 
-/// `_patch_normal(p, patch)`: the tool's outward unit normal on `patch` nearest to p; it lets a
-/// tool edge's path prefer cut-surface edges whose two quads face the edge's two side patches.
+namespace detail {
+/// One matching pass over the NAGES edges in `_order` (intersection lines still before tool
+/// edges); `_failed` receives the edges left without a path.
 template <class Mesh, class PathFinder, class PatchNormal>
-void match_edges(const Mesh& _m, const BoundaryModelT<Mesh>& _bm, const Nages& _N, const CutSurface& _Q,
-                 const PathFinder& _finder, PatchNormal&& _patch_normal, MatchState& _S) {
-  auto t0 = std::chrono::steady_clock::now();
+void match_edges_in_order(const Mesh& _m, const BoundaryModelT<Mesh>& _bm, const Nages& _N, const CutSurface& _Q,
+                          const PathFinder& _finder, PatchNormal& _patch_normal, const EdgeMatchOptions& _o,
+                          const std::vector<int>& _order, MatchState& _S, std::vector<int>& _failed) {
   PathGraph G;
   G.pos.resize(_Q.nodes.size());
   for (std::size_t i = 0; i < _Q.nodes.size(); ++i) G.pos[i] = _m.point(_Q.nodes[i]);
@@ -90,6 +102,7 @@ void match_edges(const Mesh& _m, const BoundaryModelT<Mesh>& _bm, const Nages& _
     r.from = from;
     r.to = to;
     r.h = _bm.h;
+    r.window = _o.search_window;
     // tool edges may not turn inside a quad (PathGraph::node_faces); if that leaves no path, allow it
     G.node_faces = _N.edges[ei].kind == NagesKind::ge ? &_Q.node_quads : nullptr;
     auto path = _finder.find(G, r);
@@ -98,81 +111,145 @@ void match_edges(const Mesh& _m, const BoundaryModelT<Mesh>& _bm, const Nages& _
   };
   // il first: they live on the rim and anchor the ge ends
   for (int pass = 0; pass < 2; ++pass) {
-    for (std::size_t ei = 0; ei < _N.edges.size(); ++ei) {
+    for (int ei : _order) {
       const NagesEdge& E = _N.edges[ei];
       bool il = E.kind == NagesKind::il;
       if ((pass == 0) != il) continue;
       const auto& allowed = il ? rim_edge : inner_edge;
       const Curve& C = E.curve;
+      const double L = C.length();
+      auto ok = [&](int n) { return il ? bool(_Q.rim_node[n]) : !_Q.rim_node[n]; };
+      // anchors on the crease that faces the curve's side patches, as points are matched
+      auto anchor = [&](const Vec3& p) {
+        int best = -1;
+        double bc = 1e300;
+        for (std::size_t n = 0; n < _Q.nodes.size(); ++n) {
+          if (_S.assigned[n] || !ok(int(n))) continue;
+          double d = (G.pos[n] - p).norm();
+          if (d > 2.5 * _bm.h) continue;
+          double align = 1.0;
+          if (!il && E.side_patches[0] >= 0 && E.side_patches[1] >= 0) {
+            align = 0;
+            for (int t : E.side_patches) {
+              Vec3 m = _patch_normal(p, t);
+              double b = -1;
+              for (int q : _Q.node_quads[n]) b = std::max(b, -qn[q].dot(m));
+              align += 0.5 * b;
+            }
+          }
+          double c = d + 2.0 * _bm.h * (1.0 - align);
+          if (c < bc) { bc = c; best = int(n); }
+        }
+        return best >= 0 ? best : detail::nearest_node(_m, _Q, _S, p, ok);
+      };
+      // The curve is searched in legs between anchors: an open curve in one, from its end
+      // nodes; a closed one in three, from anchors at thirds of its length.
+      std::vector<int> anc;
+      std::vector<double> s;
       if (!C.closed()) {
         int a = E.p0 >= 0 ? _S.point_node[E.p0] : -1, b = E.p1 >= 0 ? _S.point_node[E.p1] : -1;
-        auto ok = [&](int n) { return il ? bool(_Q.rim_node[n]) : !_Q.rim_node[n]; };
         if (a < 0) a = detail::nearest_node(_m, _Q, _S, C.front(), ok);
         if (b < 0) b = detail::nearest_node(_m, _Q, _S, C.back(), ok);
-        if (a < 0 || b < 0 || a == b) { ++_S.edges_failed; continue; }
-        auto path = run(int(ei), C, a, b, allowed);
-        if (path.empty()) { ++_S.edges_failed; continue; }
-        place(int(ei), path, 0.0, C.length());
-        _S.edge_nodes[ei] = path;
-        ++_S.edges_matched;
+        if (a < 0 || b < 0 || a == b) { _failed.push_back(ei); continue; }
+        anc = {a, b};
+        s = {0.0, L};
       } else {
-        // a closed curve: three anchors at thirds of its length, three legs
-        auto ok = [&](int n) { return il ? bool(_Q.rim_node[n]) : !_Q.rim_node[n]; };
-        const double L = C.length();
-        std::array<int, 3> anc;
-        std::array<double, 3> s;
         bool good = true;
-        // anchors on the crease that faces the curve's side patches, as points are matched
-        auto anchor = [&](const Vec3& p) {
-          int best = -1;
-          double bc = 1e300;
-          for (std::size_t n = 0; n < _Q.nodes.size(); ++n) {
-            if (_S.assigned[n] || !ok(int(n))) continue;
-            double d = (G.pos[n] - p).norm();
-            if (d > 2.5 * _bm.h) continue;
-            double align = 1.0;
-            if (!il && E.side_patches[0] >= 0 && E.side_patches[1] >= 0) {
-              align = 0;
-              for (int t : E.side_patches) {
-                Vec3 m = _patch_normal(p, t);
-                double b = -1;
-                for (int q : _Q.node_quads[n]) b = std::max(b, -qn[q].dot(m));
-                align += 0.5 * b;
-              }
-            }
-            double c = d + 2.0 * _bm.h * (1.0 - align);
-            if (c < bc) { bc = c; best = int(n); }
-          }
-          return best >= 0 ? best : detail::nearest_node(_m, _Q, _S, p, ok);
-        };
         for (int k = 0; k < 3; ++k) {
-          Vec3 p = C.at(L * k / 3.0);
-          anc[k] = anchor(p);
-          if (anc[k] < 0) { good = false; break; }
-          s[k] = C.project(G.pos[anc[k]]).s;
-          _S.assigned[anc[k]] = 1;  // reserve it from the other legs
+          const int n = anchor(C.at(L * k / 3.0));
+          if (n < 0) { good = false; break; }
+          anc.push_back(n);
+          s.push_back(C.project(G.pos[n]).s);
+          _S.assigned[n] = 1;  // reserve it from the other legs
         }
-        if (!good || anc[0] == anc[1] || anc[1] == anc[2] || anc[0] == anc[2]) { ++_S.edges_failed; continue; }
-        std::vector<int> full;
-        bool all = true;
-        for (int k = 0; k < 3; ++k) {
-          double sa = s[k], sb = s[(k + 1) % 3];
-          while (sb <= sa) sb += L;
-          Curve leg = C.sub(sa, sb);
-          _S.assigned[anc[k]] = 0;
-          _S.assigned[anc[(k + 1) % 3]] = 0;
-          auto path = run(int(ei), leg, anc[k], anc[(k + 1) % 3], allowed);
-          if (path.empty()) { all = false; break; }
-          place(int(ei), path, sa, sb);
-          for (int n : path) _S.assigned[n] = 1;
-          full.insert(full.end(), path.begin() + (full.empty() ? 0 : 1), path.end());
-        }
-        if (!all) { ++_S.edges_failed; continue; }
-        _S.edge_nodes[ei] = full;
-        ++_S.edges_matched;
+        for (int n : anc) _S.assigned[n] = 0;
+        if (!good || anc[0] == anc[1] || anc[1] == anc[2] || anc[0] == anc[2]) { _failed.push_back(ei); continue; }
+        anc.push_back(anc[0]);
+        s.push_back(s[0]);  // legs wrap: see below
       }
+      // legs between consecutive anchors; nothing is placed unless every leg has a path
+      auto run_legs = [&](const std::vector<int>& _anc, const std::vector<double>& _s) {
+        const std::vector<unsigned char> before = _S.assigned;
+        for (std::size_t k = 1; k + 1 < _anc.size(); ++k) _S.assigned[_anc[k]] = 1;  // inner anchors: not for the other legs
+        std::vector<std::vector<int>> paths;
+        std::vector<std::pair<double, double>> range;
+        for (std::size_t k = 0; k + 1 < _anc.size(); ++k) {
+          double sa = _s[k], sb = _s[k + 1];
+          if (C.closed()) while (sb <= sa) sb += L;
+          if (!C.closed() && sb <= sa) break;
+          const bool whole = _anc.size() == 2;
+          const Curve leg = whole ? Curve() : C.sub(sa, sb);
+          _S.assigned[_anc[k]] = 0;
+          _S.assigned[_anc[k + 1]] = 0;
+          auto path = run(int(ei), whole ? C : leg, _anc[k], _anc[k + 1], allowed);
+          if (path.empty()) break;
+          for (int n : path) _S.assigned[n] = 1;
+          paths.push_back(std::move(path));
+          range.emplace_back(sa, sb);
+        }
+        if (paths.size() + 1 != _anc.size()) { _S.assigned = before; return false; }
+        std::vector<int> full;
+        for (std::size_t k = 0; k < paths.size(); ++k) {
+          place(int(ei), paths[k], range[k].first, range[k].second);
+          full.insert(full.end(), paths[k].begin() + (full.empty() ? 0 : 1), paths[k].end());
+        }
+        _S.edge_nodes[ei] = std::move(full);
+        return true;
+      };
+      bool all = run_legs(anc, s);
+      // An open curve whose ends lie within the search window of each other (a floor arc
+      // round a neighbouring hole, a loop split at one junction) is searched again in two
+      // legs, from its ends to its middle: in one search, the nodes near the far end are
+      // reached first from the near end, the short way, and closed with the wrong arc length.
+      if (!all && !C.closed() && (C.front() - C.back()).norm() < _o.search_window * _bm.h &&
+          L > _o.search_window * _bm.h) {
+        const int m = anchor(C.at(0.5 * L));
+        if (m >= 0 && m != anc[0] && m != anc[1]) all = run_legs({anc[0], m, anc[1]}, {0.0, C.project(G.pos[m]).s, L});
+      }
+      if (!all) { _failed.push_back(ei); continue; }
+      ++_S.edges_matched;
     }
   }
+}
+}  // namespace detail
+
+/// `_patch_normal(p, patch)`: the tool's outward unit normal on `patch` nearest to p; it lets a
+/// tool edge's path prefer cut-surface edges whose two quads face the edge's two side patches.
+///
+/// Curves compete for nodes: where two curves run closer than a cell (near-tangent tools, a
+/// narrow wedge), the one matched first may take the row the other needs, and that one is left
+/// without a path, which merges two face regions. So when a curve fails, matching starts again
+/// from the point matching with the failed curves first in their pass (the paper's step 1 of
+/// degrading: re-match the offending entity), and the order that leaves fewer curves unmatched
+/// wins; EdgeMatchOptions::rematch_rounds bounds the retries.
+template <class Mesh, class PathFinder, class PatchNormal>
+void match_edges(const Mesh& _m, const BoundaryModelT<Mesh>& _bm, const Nages& _N, const CutSurface& _Q,
+                 const PathFinder& _finder, PatchNormal&& _patch_normal, MatchState& _S,
+                 const EdgeMatchOptions& _o = {}) {
+  auto t0 = std::chrono::steady_clock::now();
+  std::vector<int> order(_N.edges.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = int(i);
+  const MatchState start = _S;
+  MatchState best;
+  std::size_t best_failed = std::size_t(-1);
+  int rounds = 0;
+  for (int round = 0; round <= _o.rematch_rounds; ++round) {
+    rounds = round + 1;
+    MatchState S = start;
+    std::vector<int> failed;
+    detail::match_edges_in_order(_m, _bm, _N, _Q, _finder, _patch_normal, _o, order, S, failed);
+    S.edges_failed = failed.size();
+    S.failed_edges = failed;
+    if (failed.size() < best_failed) { best_failed = failed.size(); best = std::move(S); }
+    if (failed.empty()) break;
+    // the failed ones first, the others in their previous order
+    std::vector<int> next(failed);
+    for (int e : order) if (std::find(failed.begin(), failed.end(), e) == failed.end()) next.push_back(e);
+    if (next == order) break;
+    order = std::move(next);
+  }
+  best.edge_rounds = std::size_t(rounds);
+  _S = std::move(best);
   _S.seconds_edges = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 

@@ -62,6 +62,7 @@ struct CutOptions {
   /// 2 h thick always holds a full column of hexes, a thinner one at an angle may not (0: off).
   double thin_wall = 2.0;
   double active_distance = 2.5;     ///< input nodes farther than this (x h) from the tool keep their coordinates
+  EdgeMatchOptions edge_matching;   ///< path search window, re-matching rounds (EdgeMatching.hh)
   SmoothingOptions smoothing;
   RelaxOptions relax;               ///< the validity-first steps after smoothing (Relaxation.hh)
   /// What cut() does when no valid mesh was reached: throw InvalidCutError (the default, so no
@@ -493,8 +494,13 @@ const CutReport& HexCutterT<Mesh, Traits>::cut_in_frame(Mesh& _m, const ToolMesh
   });
   timed("match_edges", [&](StageReport& st) {
     PathFinder finder(weights_);
-    match_edges(_m, bm, nages_, Q, finder, patch_normal, S);
-    st.counts = {{"matched", double(S.edges_matched)}, {"failed", double(S.edges_failed)}};
+    match_edges(_m, bm, nages_, Q, finder, patch_normal, S, opt_.edge_matching);
+    st.counts = {{"matched", double(S.edges_matched)}, {"failed", double(S.edges_failed)}, {"rounds", double(S.edge_rounds)}};
+    // a curve without a path is left unmatched: said where, like the validity steps
+    for (int e : S.failed_edges) {
+      const Curve& C = nages_.edges[e].curve;
+      report_.relaxed.push_back({"no_path", "curve", e, C.at(0.5 * C.length()), "no free path of mesh edges: neighbouring curves took its nodes"});
+    }
   });
   if (opt_.on_debug) {
     char b[256];

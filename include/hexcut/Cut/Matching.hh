@@ -17,6 +17,8 @@ struct MatchState {
   std::vector<int> quad_patch;              ///< per Q quad: tool patch from face matching
   std::vector<unsigned char> curve_edge;    ///< per Q edge: on a matched curve path
   std::size_t points_matched = 0, edges_matched = 0, edges_failed = 0, regions = 0, nodes_adjusted = 0;
+  std::vector<int> failed_edges;  ///< NAGES edges left without a path
+  std::size_t edge_rounds = 0;  ///< edge matching rounds run (more than 1: failed curves re-matched first)
   double seconds_points = 0, seconds_edges = 0, seconds_faces = 0;
 };
 

@@ -19,7 +19,7 @@ template <class Step>
 std::vector<int> curve_astar(const PathGraph& _g, const PathRequest& _r, Step&& _step) {
   const Curve& C = *_r.curve;
   const double L = C.length();
-  const double win = 4.0 * _r.h;
+  const double win = _r.window * _r.h;
   const std::size_t n = _g.pos.size();
   std::vector<double> g(n, std::numeric_limits<double>::infinity()), s(n, 0.0);
   std::vector<int> parent(n, -1);

@@ -40,6 +40,7 @@ struct PathRequest {
   const Curve* curve = nullptr;  ///< the curve to follow, from its front() to its back()
   int from = -1, to = -1;
   double h = 1.0;                ///< mean edge length: search windows scale with it
+  double window = 4.0;           ///< arc-length window (x h) for projecting path nodes (EdgeMatchOptions)
 };
 
 } // namespace hexcut
