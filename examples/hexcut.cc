@@ -23,7 +23,7 @@ namespace {
 struct Args {
   std::string input, output, report, nages;
   std::vector<std::string> tools;
-  bool keep_invalid = false, relax = true, pillow_corners = true;
+  bool keep_invalid = false, relax = true, pillow_corners = true, provenance = true;
   double lambda = 3.0, a = 3.0;
   hexcut::PillowMode pillow = hexcut::PillowMode::Auto;
   bool binary = false, quiet = false;
@@ -60,6 +60,8 @@ const char* const help_text =
     "  --no-relax           no validity fallback (the report then shows the first result)\n"
     "  --keep-invalid       write OUTPUT even when no valid mesh was reached, the bad hexes\n"
     "                       flagged in the cell array hexcut_invalid (still exit 3)\n"
+    "  --no-provenance      no hexcut_* arrays (origin, changed, sj per hex; origin, entity per\n"
+    "                       node), and point data copied, not interpolated, at moved nodes\n"
     "  --binary             binary legacy VTK (.vtk output only)\n"
     "  -q, --quiet          no summary line and no notices\n"
     "  --version, -h/--help\n"
@@ -99,6 +101,7 @@ Args parse(int argc, char** argv) {
     else if (s == "--keep-invalid") a.keep_invalid = true;
     else if (s == "--no-relax") a.relax = false;
     else if (s == "--no-pillow-corners") a.pillow_corners = false;
+    else if (s == "--no-provenance") a.provenance = false;
     else if (s == "--lambda") a.lambda = number("--lambda", value());
     else if (s == "--a") a.a = number("--a", value());
     else if (s == "--pillow") {
@@ -246,6 +249,7 @@ int main(int argc, char** argv) {
     opt.throw_if_invalid = false;   // exit 3 below, or --keep-invalid
     opt.relax.enabled = args.relax;
     opt.pillow_corners = args.pillow_corners;
+    opt.provenance = args.provenance;
     if (std::getenv("HEXCUT_DEBUG")) opt.on_debug = [](const std::string& s) { std::fprintf(stderr, "%s\n", s.c_str()); };
     if (args.sweeps >= 0) opt.smoothing.max_sweeps = args.sweeps;
     if (args.delete_depth >= 0) opt.delete_depth = args.delete_depth;

@@ -20,6 +20,7 @@
 #include <hexcut/Cut/Nages.hh>
 #include <hexcut/Cut/Pillowing.hh>
 #include <hexcut/Cut/PointMatching.hh>
+#include <hexcut/Cut/Provenance.hh>
 #include <hexcut/Cut/Relaxation.hh>
 #include <hexcut/Cut/ResultCheck.hh>
 #include <hexcut/Cut/Smoothing.hh>
@@ -63,6 +64,10 @@ struct CutOptions {
   double thin_wall = 2.0;
   double active_distance = 2.5;     ///< input nodes farther than this (x h) from the tool keep their coordinates
   EdgeMatchOptions edge_matching;   ///< path search window, re-matching rounds (EdgeMatching.hh)
+  /// Add the provenance arrays (hexcut_origin_cell, hexcut_changed, hexcut_sj per hex;
+  /// hexcut_origin_node, hexcut_entity per node) and interpolate real point data at moved and
+  /// new nodes (Provenance.hh). Off: point data is copied from the node a new one grew from.
+  bool provenance = true;
   SmoothingOptions smoothing;
   RelaxOptions relax;               ///< the validity-first steps after smoothing (Relaxation.hh)
   /// What cut() does when no valid mesh was reached: throw InvalidCutError (the default, so no
@@ -225,6 +230,7 @@ private:
   Nages nages_;
   CutReport report_;
   Frame frame_;
+  std::vector<NodeConstraint> final_constraint_;  ///< per vertex after the cut (provenance)
 };
 
 /// A cutter with the default policies: `hexcut::HexCutter<> cutter; cutter.cut(mesh, tool);`
@@ -249,6 +255,11 @@ const CutReport& HexCutterT<Mesh, Traits>::cut(Mesh& _m, const ToolMesh& _tool) 
     if constexpr (detail::has_self_intersection<Kernel, ToolMesh>::value)
       if (auto bad = Kernel::self_intersection(_tool)) throw ToolError("tool: " + *bad);
   }
+
+  // provenance in the world frame, so that a second cut (another frame) compares alike
+  final_constraint_.clear();
+  ProvenanceSnapshot snapshot;
+  if (opt_.provenance) snapshot = begin_provenance(_m);
 
   // ---- into the frame, and back on every way out ----
   {
@@ -293,6 +304,7 @@ const CutReport& HexCutterT<Mesh, Traits>::cut(Mesh& _m, const ToolMesh& _tool) 
     throw;
   }
   back();
+  if (opt_.provenance) end_provenance<Quality>(_m, snapshot, final_constraint_, report_.h);
   report_.seconds_total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_all).count();
   return report_;
 }
@@ -572,6 +584,8 @@ const CutReport& HexCutterT<Mesh, Traits>::cut_in_frame(Mesh& _m, const ToolMesh
                                                                                                 : PillowMode::Always;
     st.counts.emplace_back("pillowed", mode == PillowMode::Always ? 1.0 : 0.0);
     auto r = pillow(_m, bm, *bk, Q, S, del.remove, mode, opt_.smoothing_rings, narrow);
+    mark_new_cells(_m, nc_in);
+    mark_new_nodes(_m, nv_in);
     // Locality: input nodes farther than active_distance x h from the tool never move.
     const double far2 = std::pow(opt_.active_distance * bm.h, 2);
     std::size_t frozen = 0;
@@ -640,7 +654,17 @@ const CutReport& HexCutterT<Mesh, Traits>::cut_in_frame(Mesh& _m, const ToolMesh
         return c.face >= 0 ? fg.face_patch[c.face] : -1;
       };
       const std::size_t nc0 = _m.n_cells();
+      const std::size_t nv0 = _m.n_vertices();
       auto r = pillow_curve_corners(_m, nages_, P.constraint, P.active, project, patch_at);
+      if (r.n_shrink) {
+        // after the compaction: the kept hexes, the new layer, then the pillowed hexes (each
+        // the same input hex, shrunk: changed, not new); the twins are new nodes
+        mark_new_cells(_m, nc0 - r.n_shrink, nc0 - r.n_shrink + r.n_new_hexes);
+        auto on = _m.template find_vertex_property<int>("hexcut_origin_node");
+        if (on.is_valid())
+          for (std::size_t v = nv0; v < r.vmap.size(); ++v)
+            if (r.vmap[v] >= 0) _m.property(on)[std::size_t(r.vmap[v])] = -1;
+      }
       st.counts = {{"shrink_hexes", double(r.n_shrink)}, {"new_hexes", double(r.n_new_hexes)},
                    {"new_nodes", double(r.n_new_nodes)}, {"skipped", double(r.n_skipped)}};
       if (r.n_shrink) {
@@ -722,6 +746,7 @@ const CutReport& HexCutterT<Mesh, Traits>::cut_in_frame(Mesh& _m, const ToolMesh
     st.counts.emplace_back("poor_after", double(chk.poor.size()));
     set_verdict(_m, chk);
   });
+  final_constraint_ = P.constraint;
   finish();
   if (!report_.valid && opt_.throw_if_invalid) throw InvalidCutError(report_.invalid_reason);
   return report_;
