@@ -40,7 +40,9 @@ const char* const help_text =
     "mesh minus the tools, its new boundary on the tools' corners, edges and faces.\n"
     "\n"
     "Files:\n"
-    "  INPUT, -o OUTPUT     hex mesh: .vtk (legacy, ASCII or binary) or .msh (2.2 or 4.1)\n"
+    "  INPUT, -o OUTPUT     hex mesh: .vtk (legacy, ASCII or binary), .msh (2.2 or 4.1) or\n"
+    "                       .inp (Abaqus/CalculiX C3D8 deck with *NSET, *ELSET, *SURFACE; the\n"
+    "                       output adds cut_surface, cut_face_K, cut_curve_K, pillow_layer)\n"
     "  TOOL, -t TOOL        closed, outward, not self-intersecting triangle surface:\n"
     "                       .stl (ASCII or binary), .off, .obj or .ply; repeatable\n"
     "  --report R.json      the cut report: stage times and counts, quality, what was relaxed\n"
@@ -180,7 +182,8 @@ void check_paths(const Args& _a) {
   }
   if (!_a.output.empty()) {
     const std::string ext = hexcut::detail::mesh_extension(_a.output);
-    if (ext != ".vtk" && ext != ".msh") refuse("-o '" + _a.output + "': unknown output format '" + ext + "' (expected .vtk or .msh)");
+    if (ext != ".vtk" && ext != ".msh" && ext != ".inp")
+      refuse("-o '" + _a.output + "': unknown output format '" + ext + "' (expected .vtk, .msh or .inp)");
     if (_a.binary && ext != ".vtk") refuse("--binary applies to .vtk output only");
   }
   if (!_a.nages.empty()) {
@@ -239,6 +242,7 @@ int main(int argc, char** argv) {
       lap("check_tool");
     }
     const std::vector<hexcut::GroupName> group_names = in.group_names;  // the mesh keeps no names
+    const std::string element_type = in.element_type;                     // nor the deck's hex type
     hexcut::HexMesh mesh = hexcut::to_mesh(std::move(in));  // frees the file data before the topology build
     lap("topology");
 
@@ -299,6 +303,9 @@ int main(int argc, char** argv) {
         mesh.release_topology();  // not needed to write; keeps the peak memory down
         hexcut::MeshData out = hexcut::to_data(mesh);
         out.group_names = group_names;
+        out.element_type = element_type;
+        // the new boundary as sets: cut_surface, cut_face_<k>, cut_curve_<k>, pillow_layer
+        if (args.provenance) hexcut::add_cut_sets(out);
         if (!rep.valid) {
           hexcut::DataArray flag{"hexcut_invalid", 1, true, std::vector<double>(out.hexes.size(), 0.0)};
           for (int c : rep.invalid_cells) if (c >= 0 && std::size_t(c) < out.hexes.size()) flag.values[c] = 1.0;

@@ -6,6 +6,7 @@
 #include <hexcut/Core/Generators.hh>
 #include <hexcut/Core/HexMeshIO.hh>
 #include <hexcut/Core/HexMeshT.hh>
+#include <hexcut/IO/CutSets.hh>
 #include <hexcut/IO/ReadMesh.hh>
 #include <hexcut/Kernel/Cgal/DefaultCutTraits.hh>
 #include <hexcut/Quality/InputHexes.hh>

@@ -869,3 +869,101 @@ TEST_CASE("io: the shared test cases read") {
 }
 
 } // TEST_SUITE
+
+// --- Abaqus / CalculiX decks -----------------------------------------------------------------
+
+namespace {
+/// The message of the IoError reading _path throws ("" when it reads).
+std::string inp_error(const std::string& _name, const std::string& _deck) {
+  const std::string p = put(_name, _deck);
+  try {
+    hexcut::read_inp(p);
+  } catch (const hexcut::IoError& e) {
+    return e.what();
+  }
+  return "";
+}
+const char* const unit_cube_nodes =
+    "*NODE\n1, 0, 0, 0\n2, 1, 0, 0\n3, 1, 1, 0\n4, 0, 1, 0\n5, 0, 0, 1\n6, 1, 0, 1\n7, 1, 1, 1\n8, 0, 1, 1\n";
+}  // namespace
+
+TEST_CASE("io: INP round trip is bit-exact, with the element type and every kind of set") {
+  MeshData m = make_grid(3, 2, 2);
+  m.point_data.clear();
+  m.cell_data.clear();
+  m.element_type = "C3D8R";
+  m.node_sets = {{"fixed", {0, 1, 2, 5}}, {"load nodes", {7}}};
+  m.element_sets = {{"core", {0, 3, 4}}};
+  m.side_sets = {{"bottom", {{0, 0}, {1, 0}, {2, 0}}}, {"wall", {{5, 3}, {11, 4}}}};
+  const std::string p = io_path("rt.inp");
+  hexcut::write_inp(p, m);
+  const MeshData r = hexcut::read_inp(p);
+  CHECK(same_bits(r.points, m.points));
+  CHECK(r.hexes == m.hexes);
+  CHECK(r.element_type == "C3D8R");
+  REQUIRE(r.node_sets.size() == 2);
+  CHECK(r.node_sets[0].name == "fixed");
+  CHECK(r.node_sets[0].nodes == m.node_sets[0].nodes);
+  CHECK(r.node_sets[1].name == "load_nodes");  // Abaqus names hold no blanks
+  REQUIRE(r.element_sets.size() == 2);            // EALL and core
+  CHECK(r.element_sets[0].name == "EALL");
+  CHECK(r.element_sets[0].cells.size() == m.hexes.size());
+  CHECK(r.element_sets[1].cells == m.element_sets[0].cells);
+  REQUIRE(r.side_sets.size() == 2);
+  CHECK(r.side_sets[0].sides == m.side_sets[0].sides);
+  CHECK(r.side_sets[1].sides == m.side_sets[1].sides);
+  const std::string text = slurp(p);
+  CHECK(text.find("*ELEMENT, TYPE=C3D8R, ELSET=EALL\n") != std::string::npos);
+  CHECK(text.find("*SURFACE, NAME=wall, TYPE=ELEMENT\n6, S4\n12, S5\n") != std::string::npos);
+}
+
+TEST_CASE("io: INP written by hand: any ids, continuation lines, GENERATE, sets of sets, other keywords") {
+  const std::string deck =
+      "** a comment\n*Heading\nhand\n*node, nset=all_nodes\n"
+      "10, 0, 0, 0\n20, 1, 0, 0\n30, 1, 1, 0\n40, 0, 1, 0\n50, 0, 0, 1\n60, 1, 0, 1\n70, 1, 1, 1\n80, 0, 1, 1\n"
+      "90, 0, 0, 2\n100, 1, 0, 2\n110, 1, 1, 2\n120, 0, 1, 2\n"
+      "*Element, type=C3D8I, elset=BLOCK\n7, 10, 20, 30, 40,\n50, 60, 70, 80\n9, 50, 60, 70, 80, 90, 100, 110, 120\n"
+      "*Nset, nset=BOT, generate\n10, 40, 10\n*Elset, elset=TOP\n9\n*Elset, elset=BOTH\nBLOCK, TOP\n"
+      "*Surface, name=TOPFACE, type=ELEMENT\nTOP, S2\n7, S1\n*Material, name=steel\n*Elastic\n210000., 0.3\n";
+  const std::string p = put("hand.inp", deck);
+  const MeshData m = hexcut::read_inp(p);
+  REQUIRE(m.points.size() == 12);
+  REQUIRE(m.hexes.size() == 2);
+  CHECK(m.hexes[0] == std::array<int, 8>{0, 1, 2, 3, 4, 5, 6, 7});
+  CHECK(m.hexes[1] == std::array<int, 8>{4, 5, 6, 7, 8, 9, 10, 11});
+  CHECK(m.element_type == "C3D8I");
+  REQUIRE(m.node_sets.size() == 2);  // NSET= on *NODE, then BOT
+  CHECK(m.node_sets[0].name == "all_nodes");
+  CHECK(m.node_sets[0].nodes.size() == 12);
+  CHECK(m.node_sets[1].nodes == std::vector<int>{0, 1, 2, 3});
+  REQUIRE(m.element_sets.size() == 3);
+  CHECK(m.element_sets[0].name == "BLOCK");
+  CHECK(m.element_sets[0].cells == std::vector<int>{0, 1});
+  CHECK(m.element_sets[2].cells == std::vector<int>{0, 1, 1});  // BLOCK then TOP, as listed
+  REQUIRE(m.side_sets.size() == 1);
+  CHECK(m.side_sets[0].sides == std::vector<std::array<int, 2>>{{1, 1}, {0, 0}});
+}
+
+TEST_CASE("io: bad INP decks fail with the line and the reason") {
+  CHECK(inp_error("tet.inp", std::string(unit_cube_nodes) + "*ELEMENT, TYPE=C3D4\n1, 1, 2, 3, 5\n").find(
+            "line 10: element type 'C3D4' is not a hexahedron") != std::string::npos);
+  CHECK(inp_error("c3d20.inp", std::string(unit_cube_nodes) + "*ELEMENT, TYPE=C3D20R\n").find("not a hexahedron") !=
+        std::string::npos);
+  CHECK(inp_error("undef.inp", std::string(unit_cube_nodes) + "*ELEMENT, TYPE=C3D8\n1, 1, 2, 3, 4, 5, 6, 7, 9\n").find(
+            "line 11: element 1: node 9 is not defined") != std::string::npos);
+  CHECK(inp_error("short.inp", std::string(unit_cube_nodes) + "*ELEMENT, TYPE=C3D8\n1, 1, 2, 3, 4, 5, 6, 7\n").find(
+            "element 1 has 7 nodes, not 8") != std::string::npos);
+  CHECK(inp_error("nan.inp", "*NODE\n1, nan, 0, 0\n").find("line 2: non-finite coordinate 'nan'") != std::string::npos);
+  CHECK(inp_error("dup.inp", "*NODE\n1, 0, 0, 0\n1, 1, 0, 0\n").find("line 3: node 1 defined twice") != std::string::npos);
+  CHECK(inp_error("empty.inp", std::string(unit_cube_nodes)).find("no C3D8 elements") != std::string::npos);
+  CHECK(inp_error("repeat.inp", std::string(unit_cube_nodes) + "*ELEMENT, TYPE=C3D8\n1, 1, 2, 3, 4, 5, 6, 7, 7\n").find(
+            "repeated") != std::string::npos);
+  CHECK(inp_error("face.inp", std::string(unit_cube_nodes) + "*ELEMENT, TYPE=C3D8\n1, 1, 2, 3, 4, 5, 6, 7, 8\n"
+                                                              "*SURFACE, NAME=s\n1, S7\n").find("face 'S7' is not S1..S6") !=
+        std::string::npos);
+  CHECK(inp_error("gen.inp", std::string(unit_cube_nodes) + "*ELEMENT, TYPE=C3D8\n1, 1, 2, 3, 4, 5, 6, 7, 8\n"
+                                                             "*NSET, NSET=n, GENERATE\n1, 9\n").find(
+            "node 9 in set 'n' is not defined") != std::string::npos);
+  CHECK(inp_error("id.inp", "*NODE\n-3, 0, 0, 0\n").find("expected a positive integer id, got '-3'") != std::string::npos);
+  CHECK(inp_error("ok.inp", std::string(unit_cube_nodes) + "*ELEMENT, TYPE=C3D8\n1, 1, 2, 3, 4, 5, 6, 7, 8\n") == "");
+}

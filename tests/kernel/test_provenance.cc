@@ -158,3 +158,101 @@ TEST_CASE("provenance: a second cut keeps the first cut's origins") {
   CHECK(unchanged > 0);
   CHECK(worst_T < 1e-9 * 100);
 }
+
+TEST_CASE("sets: the input's sets survive a cut, and the cut adds cut_surface, cut_face_k, cut_curve_k, pillow_layer") {
+  // a 14x14x6 plate with an element set (x < 0.5), a node set and a side set on its bottom
+  MeshData d = make_grid(14, 14, 6, Vec3(0, 0, 0), Vec3(1, 1, 0.4));
+  ElementSet left{"left", {}};
+  NodeSet bottom_nodes{"bottom_nodes", {}};
+  SideSet bottom{"bottom", {}};
+  for (std::size_t c = 0; c < d.hexes.size(); ++c) {
+    Vec3 g = Vec3::Zero();
+    for (int i : d.hexes[c]) g += d.points[i] / 8.0;
+    if (g.x() < 0.5) left.cells.push_back(int(c));
+    if (g.z() < 0.05) bottom.sides.push_back({int(c), 0});  // S1: nodes 0123, the bottom
+  }
+  for (std::size_t n = 0; n < d.points.size(); ++n) if (d.points[n].z() == 0) bottom_nodes.nodes.push_back(int(n));
+  d.element_sets = {left};
+  d.node_sets = {bottom_nodes};
+  d.side_sets = {bottom};
+  HexMesh m = to_mesh(d);
+  ToolMesh tool = hexcut_test::to_mesh(translated(hexcut_test::make_prism(24, 0.23, 1.0), Vec3(0.51, 0.47, -0.3)));
+  CutOptions o;
+  o.pillow = PillowMode::Always;
+  HexCutter<> cutter(DefaultWeights{}, o);
+  const CutReport& r = cutter.cut(m, tool);
+  REQUIRE(r.valid);
+  MeshData out = to_data(m);
+  add_cut_sets(out);
+  auto set_of = [](const auto& _sets, const std::string& _n) -> const auto* {
+    for (const auto& s : _sets) if (s.name == _n) return &s;
+    return static_cast<decltype(&_sets[0])>(nullptr);
+  };
+  auto centroid = [&](int c) {
+    Vec3 g = Vec3::Zero();
+    for (int i : out.hexes[c]) g += out.points[i] / 8.0;
+    return g;
+  };
+  // the element set: every surviving hex left of x = 0.5, pillow hexes with their parents
+  const ElementSet* l = set_of(out.element_sets, "left");
+  REQUIRE(l);
+  std::vector<unsigned char> in_left(out.hexes.size(), 0);
+  for (int c : l->cells) in_left[c] = 1;
+  const DataArray* origin = nullptr;
+  for (const auto& a : out.cell_data) if (a.name == "hexcut_origin_cell") origin = &a;
+  REQUIRE(origin);
+  std::size_t wrong = 0;
+  for (std::size_t c = 0; c < out.hexes.size(); ++c) {
+    Vec3 g = Vec3::Zero();
+    for (int i : d.hexes[std::size_t(origin->values[c])]) g += d.points[i] / 8.0;
+    wrong += in_left[c] != (g.x() < 0.5);
+  }
+  CHECK(wrong == 0);
+  // the node set: surviving bottom nodes only, all still at z = 0
+  const NodeSet* bn = set_of(out.node_sets, "bottom_nodes");
+  REQUIRE(bn);
+  for (int n : bn->nodes) CHECK(std::abs(out.points[n].z()) < 1e-12);  // nodes slid on the bottom: 1e-18 off
+  CHECK(bn->nodes.size() < bottom_nodes.nodes.size());  // the hole took some
+  CHECK(bn->nodes.size() > bottom_nodes.nodes.size() / 2);
+  // the side set: boundary sides, all on the bottom
+  const SideSet* bs = set_of(out.side_sets, "bottom");
+  REQUIRE(bs);
+  const auto bsides = boundary_sides(out);
+  for (const auto& sd : bs->sides) {
+    CHECK(std::binary_search(bsides.begin(), bsides.end(), sd));
+    for (int i : hex_side_nodes()[sd[1]]) CHECK(std::abs(out.points[out.hexes[sd[0]][i]].z()) < 1e-12);
+  }
+  // the cut's sets: cut_surface is exactly the boundary sides on the tool
+  const SideSet* cs = set_of(out.side_sets, "cut_surface");
+  REQUIRE(cs);
+  CgalKernel tk(tool);
+  std::size_t on_tool = 0;
+  for (const auto& sd : bsides) {
+    bool all = true;
+    for (int i : hex_side_nodes()[sd[1]]) all = all && std::sqrt(tk.closest(out.points[out.hexes[sd[0]][i]]).sq_dist) < 1e-6 * r.h;
+    on_tool += all;
+  }
+  CHECK(cs->sides.size() == on_tool);
+  for (const auto& sd : cs->sides)
+    for (int i : hex_side_nodes()[sd[1]]) CHECK(std::sqrt(tk.closest(out.points[out.hexes[sd[0]][i]]).sq_dist) < 1e-6 * r.h);
+  // a through hole has one tool face patch (the wall): cut_face_<k> is all of cut_surface
+  std::size_t face_sides = 0, face_sets = 0;
+  for (const auto& s : out.side_sets) if (s.name.rfind("cut_face_", 0) == 0) { ++face_sets; face_sides += s.sides.size(); }
+  CHECK(face_sets == 1);
+  CHECK(face_sides == cs->sides.size());
+  // two rim curves, each a node set on the mesh boundary
+  std::size_t curve_sets = 0;
+  for (const auto& s : out.node_sets)
+    if (s.name.rfind("cut_curve_", 0) == 0) {
+      ++curve_sets;
+      CHECK(s.nodes.size() >= 8);
+      for (int n : s.nodes) CHECK((std::abs(out.points[n].z()) < 1e-12 || std::abs(out.points[n].z() - 0.4) < 1e-12));
+    }
+  CHECK(curve_sets == 2);
+  const ElementSet* pl = set_of(out.element_sets, "pillow_layer");
+  REQUIRE(pl);
+  CHECK(pl->cells.size() == cs->sides.size());  // one pillow hex per new boundary quad
+  (void)centroid;
+  MESSAGE("cut_surface " << cs->sides.size() << " sides, pillow_layer " << pl->cells.size() << ", bottom side set "
+                         << bottom.sides.size() << " -> " << bs->sides.size());
+}

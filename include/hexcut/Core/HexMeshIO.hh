@@ -5,6 +5,8 @@
 /// property, anything else a std::vector<double> property; to_data() turns them back.
 #include <hexcut/Core/HexMeshT.hh>
 #include <hexcut/IO/MeshData.hh>
+#include <algorithm>
+#include <map>
 
 namespace hexcut {
 
@@ -74,6 +76,21 @@ void fill_mesh(const MeshData& _d, HexMeshT<Traits>& _m) {
   }
   for (const auto& a : _d.point_data) import_array<HexMeshT<Traits>, VertexTag>(_m, a, _d.points.size());
   for (const auto& a : _d.cell_data) import_array<HexMeshT<Traits>, CellTag>(_m, a, _d.hexes.size());
+  // sets ride along as internal 0/1 properties (a side set: a mask of local faces per cell),
+  // so they follow deletion and compaction, and a pillow hex copies its parent's
+  for (const auto& st : _d.element_sets) {
+    auto& p = _m.property(_m.template add_cell_property<int>("hexcut:elset:" + st.name, 0));
+    for (int c : st.cells) if (c >= 0 && std::size_t(c) < p.size()) p[c] = 1;
+  }
+  for (const auto& st : _d.node_sets) {
+    auto& p = _m.property(_m.template add_vertex_property<int>("hexcut:nset:" + st.name, 0));
+    for (int v : st.nodes) if (v >= 0 && std::size_t(v) < p.size()) p[v] = 1;
+  }
+  for (const auto& st : _d.side_sets) {
+    auto& p = _m.property(_m.template add_cell_property<int>("hexcut:side:" + st.name, 0));
+    for (const auto& sd : st.sides)
+      if (sd[0] >= 0 && std::size_t(sd[0]) < p.size() && sd[1] >= 0 && sd[1] < 6) p[sd[0]] |= 1 << sd[1];
+  }
 }
 }  // namespace detail
 
@@ -120,6 +137,51 @@ MeshData to_data(const HexMeshT<Traits>& _m) {
   for (std::size_t i = 0; i < vorder.size(); ++i) vorder[i] = int(i);
   detail::export_arrays<HexMeshT<Traits>, VertexTag>(_m, _m.vertex_properties(), _m.n_vertices(), vorder, d.point_data);
   detail::export_arrays<HexMeshT<Traits>, CellTag>(_m, _m.cell_properties(), _m.n_cells(), corder, d.cell_data);
+  // sets back from their properties: a node set keeps its surviving nodes (not the ones a cut
+  // added), a side set the sides of surviving hexes that are still on the boundary
+  const auto origin = _m.template find_vertex_property<int>("hexcut_origin_node");
+  const auto changed = _m.template find_cell_property<int>("hexcut_changed");
+  std::vector<unsigned char> on_boundary;  // per output cell and local face, when a side set needs it
+  for (const auto& [name, type] : _m.cell_properties().list()) {
+    if (*type != typeid(int)) continue;
+    const bool el = name.rfind("hexcut:elset:", 0) == 0, side = name.rfind("hexcut:side:", 0) == 0;
+    if (!el && !side) continue;
+    const auto& p = _m.property(_m.template find_cell_property<int>(name));
+    if (el) {
+      ElementSet st{name.substr(13), {}};
+      for (std::size_t k = 0; k < corder.size(); ++k) if (p[corder[k]]) st.cells.push_back(int(k));
+      d.element_sets.push_back(std::move(st));
+      continue;
+    }
+    if (on_boundary.empty()) {
+      on_boundary.assign(corder.size() * 6, 0);
+      static const int F[6][4] = {{0, 1, 2, 3}, {4, 7, 6, 5}, {0, 4, 5, 1}, {1, 5, 6, 2}, {2, 6, 7, 3}, {3, 7, 4, 0}};
+      std::map<std::array<int, 4>, int> count;
+      auto key = [&](std::size_t k, int f) {
+        std::array<int, 4> x;
+        for (int i = 0; i < 4; ++i) x[i] = d.hexes[k][F[f][i]];
+        std::sort(x.begin(), x.end());
+        return x;
+      };
+      for (std::size_t k = 0; k < corder.size(); ++k) for (int f = 0; f < 6; ++f) ++count[key(k, f)];
+      for (std::size_t k = 0; k < corder.size(); ++k) for (int f = 0; f < 6; ++f) on_boundary[6 * k + f] = count[key(k, f)] == 1;
+    }
+    SideSet st{name.substr(12), {}};
+    for (std::size_t k = 0; k < corder.size(); ++k) {
+      const int mask = p[corder[k]];
+      if (!mask || (changed.is_valid() && _m.property(changed)[corder[k]] == 2)) continue;
+      for (int f = 0; f < 6; ++f) if ((mask >> f & 1) && on_boundary[6 * k + f]) st.sides.push_back({int(k), f});
+    }
+    d.side_sets.push_back(std::move(st));
+  }
+  for (const auto& [name, type] : _m.vertex_properties().list()) {
+    if (*type != typeid(int) || name.rfind("hexcut:nset:", 0) != 0) continue;
+    const auto& p = _m.property(_m.template find_vertex_property<int>(name));
+    NodeSet st{name.substr(12), {}};
+    for (std::size_t v = 0; v < p.size(); ++v)
+      if (p[v] && !(origin.is_valid() && _m.property(origin)[v] < 0)) st.nodes.push_back(int(v));
+    d.node_sets.push_back(std::move(st));
+  }
   return d;
 }
 

@@ -5,7 +5,8 @@
 ///    `hexcut_changed` (0 untouched, 1 a node moved, 2 a new pillow hex), `hexcut_sj` (its
 ///    scaled Jacobian);
 ///  - per node: `hexcut_origin_node` (its input node id, -1 for a node the cut added) and
-///    `hexcut_entity` (0 none, 1 on a NAGES point, 2 on a curve, 3 on a tool face).
+///    `hexcut_entity` (0 none, 1 on a NAGES point, 2 on a curve, 3 on a tool face) with
+///    `hexcut_entity_id` (that point's, curve's or tool patch's id; -1 none).
 /// The input's real-valued point data is interpolated at every moved or new node from the input
 /// field at its new position (trilinear in the input hex that holds it), not copied: a field
 /// linear in x stays exactly linear. Integer point data (ids, tags) is copied from the node the
@@ -171,8 +172,12 @@ void end_provenance(Mesh& _m, const ProvenanceSnapshot& _S, const std::vector<No
     const double q = Quality::evaluate(_m.cell_points(c));
     _m.property(sj, c) = q > 1e29 ? -1.0 : q;  // a degenerate hex counts as inverted
   }
+  // entity and its id (NAGES point or curve id, tool patch id); a node this cut left on no
+  // entity keeps what an earlier cut gave it
   auto ent = _m.template find_vertex_property<int>("hexcut_entity");
   if (!ent.is_valid()) ent = _m.template add_vertex_property<int>("hexcut_entity", 0);
+  auto eid = _m.template find_vertex_property<int>("hexcut_entity_id");
+  if (!eid.is_valid()) eid = _m.template add_vertex_property<int>("hexcut_entity_id", -1);
   for (VertexHandle v : _m.vertices()) {
     int e = 0;
     if (std::size_t(v.idx()) < _constraint.size()) {
@@ -180,8 +185,8 @@ void end_provenance(Mesh& _m, const ProvenanceSnapshot& _S, const std::vector<No
       if ((c.kind == NodeConstraint::Fixed && c.id >= 0) || c.kind == NodeConstraint::NearPoint) e = 1;
       else if (c.kind == NodeConstraint::ToolCurve || c.kind == NodeConstraint::NearToolCurve) e = 2;
       else if (c.kind == NodeConstraint::ToolPatch) e = 3;
+      if (e) { _m.property(ent, v) = e; _m.property(eid, v) = c.id; }
     }
-    _m.property(ent, v) = e;
   }
   if (_S.fields.empty()) return;
   // input hexes by a grid of cell size h over their boxes

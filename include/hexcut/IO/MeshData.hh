@@ -4,6 +4,7 @@
 /// writer consumes. HexMeshT is built from it (see HexMeshIO.hh), so readers know nothing of
 /// the topology and the mesh knows nothing of file formats.
 #include <hexcut/Core/Types.hh>
+#include <array>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,22 @@ struct GroupName {
   std::string name;
 };
 
+/// Named sets of an FE deck (Abaqus *NSET / *ELSET / *SURFACE): 0-based node or cell indices;
+/// a side is (cell, local face) with the faces in Abaqus's C3D8 order S1..S6: 0 = nodes 0123,
+/// 1 = 4765, 2 = 0451, 3 = 1562, 4 = 2673, 5 = 3740.
+struct NodeSet {
+  std::string name;
+  std::vector<int> nodes;
+};
+struct ElementSet {
+  std::string name;
+  std::vector<int> cells;
+};
+struct SideSet {
+  std::string name;
+  std::vector<std::array<int, 2>> sides;
+};
+
 /// Hex node order is VTK's VTK_HEXAHEDRON (type 12): nodes 0-3 the bottom quad counter-clockwise
 /// seen from above (from +w), 4-7 the top quad above them (node i+4 above node i).
 struct MeshData {
@@ -32,6 +49,10 @@ struct MeshData {
   std::vector<DataArray> point_data;
   std::vector<DataArray> cell_data;
   std::vector<GroupName> group_names;  ///< names of "gmsh:physical" tags (dim 3) and of other groups
+  std::vector<NodeSet> node_sets;
+  std::vector<ElementSet> element_sets;
+  std::vector<SideSet> side_sets;
+  std::string element_type;  ///< the deck's hex type (C3D8, C3D8R, ...); empty: C3D8
 };
 
 } // namespace hexcut
