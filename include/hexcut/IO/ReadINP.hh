@@ -54,8 +54,8 @@ inline bool inp_flag(const std::vector<std::string>& _kw, const std::string& _na
 
 }  // namespace detail
 
-inline MeshData read_inp(const std::string& _path) {
-  const std::string buf = detail::read_whole_file(_path);
+/// Parses a deck held in memory; `_path` names it in errors.
+inline MeshData read_inp_data(const std::string& _path, const std::string& buf) {
   MeshData m;
   std::unordered_map<long long, int> node_of, cell_of;
   std::map<std::string, size_t> nset_at, elset_at;
@@ -183,6 +183,11 @@ inline MeshData read_inp(const std::string& _path) {
         } else {
           for (const auto& x : f) {
             if (x.empty()) continue;
+            // a set may list other sets, never itself, and never grow past what the deck could
+            // hold (sets of sets doubling each other would otherwise grow without bound)
+            if (x == set_name) fail("set '" + set_name + "' lists itself");
+            const size_t size = nodes ? m.node_sets[nset_at[set_name]].nodes.size() : m.element_sets[elset_at[set_name]].cells.size();
+            if (size > 16 * (m.points.size() + m.hexes.size()) + 1000000) fail("set '" + set_name + "' grows too large");
             if (!nodes && elset_at.count(x) && !std::isdigit(static_cast<unsigned char>(x[0]))) {
               const auto src = m.element_sets[elset_at[x]].cells;  // a set of sets
               auto& dst = m.element_sets[elset_at[set_name]].cells;
@@ -222,5 +227,7 @@ inline MeshData read_inp(const std::string& _path) {
   detail::check_hexes(_path, m, [](size_t c) { return "element " + std::to_string(c + 1); });
   return m;
 }
+
+inline MeshData read_inp(const std::string& _path) { return read_inp_data(_path, detail::read_whole_file(_path)); }
 
 }  // namespace hexcut
