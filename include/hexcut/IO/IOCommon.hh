@@ -22,6 +22,7 @@
 #include <string_view>
 #include <system_error>
 #include <vector>
+#include <signal.h>
 #include <unistd.h>
 
 namespace hexcut {
@@ -416,6 +417,12 @@ public:
     std::random_device rd;
     std::mt19937_64 rng((uint64_t(rd()) << 32) ^ uint64_t(
         std::chrono::steady_clock::now().time_since_epoch().count()));
+    // no signal between creating the temporary and registering it, or a SIGINT there would
+    // leave it behind: the signals the handler covers wait until it is registered
+    sigset_t block, old;
+    sigemptyset(&block);
+    for (int sig : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&block, sig);
+    pthread_sigmask(SIG_BLOCK, &block, &old);
     for (int attempt = 0; attempt < 16 && !f_; ++attempt) {
       char suffix[16];
       std::snprintf(suffix, sizeof suffix, ".tmp-%06x", unsigned(rng() & 0xffffff));
@@ -423,9 +430,11 @@ public:
       f_ = std::fopen(tmp_.c_str(), "wbx");  // "x": never clobber an existing file
       if (!f_ && errno != EEXIST) break;
     }
+    const int open_errno = errno;
+    if (f_) slot_ = register_temp(tmp_);
+    pthread_sigmask(SIG_SETMASK, &old, nullptr);
     if (!f_)
-      throw IoError(_path, "open", std::string("cannot create temporary file: ") + std::strerror(errno));
-    slot_ = register_temp(tmp_);
+      throw IoError(_path, "open", std::string("cannot create temporary file: ") + std::strerror(open_errno));
     buf_.reserve(1 << 20);
   }
   ~AtomicFile() {
