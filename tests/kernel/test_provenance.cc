@@ -20,6 +20,16 @@ hexcut_test::Soup translated(hexcut_test::Soup _s, const Vec3& _d) {
 
 double field(const Vec3& _p) { return 100 * _p.x() + 7 * _p.y() - 3 * _p.z(); }
 
+/// A 24-gon through hole r = 0.23 off the grid lines of the plates below.
+ToolMesh hole_tool() { return hexcut_test::to_mesh(translated(hexcut_test::make_prism(24, 0.23, 1.0), Vec3(0.51, 0.47, -0.3))); }
+
+/// Pillowed, so that there are new nodes and hexes.
+CutOptions pillowed() {
+  CutOptions o;
+  o.pillow = PillowMode::Always;
+  return o;
+}
+
 /// A 14x14x6 plate with a linear field T, its position as a Vec3 field and an integer tag.
 HexMesh plate_with_fields() {
   MeshData d = make_grid(14, 14, 6, Vec3(0, 0, 0), Vec3(1, 1, 0.4));
@@ -38,10 +48,8 @@ HexMesh plate_with_fields() {
 TEST_CASE("provenance: origins, changes, entities and interpolated point data after a through hole") {
   const HexMesh input = plate_with_fields();
   HexMesh m = plate_with_fields();
-  // a 24-gon hole r = 0.23 off the grid lines; pillowed, so there are new nodes and hexes
-  ToolMesh tool = hexcut_test::to_mesh(translated(hexcut_test::make_prism(24, 0.23, 1.0), Vec3(0.51, 0.47, -0.3)));
-  CutOptions o;
-  o.pillow = PillowMode::Always;
+  ToolMesh tool = hole_tool();
+  const CutOptions o = pillowed();
   HexCutter<> cutter(DefaultWeights{}, o);
   const CutReport& r = cutter.cut(m, tool);
   REQUIRE(r.valid);
@@ -176,10 +184,8 @@ TEST_CASE("sets: the input's sets survive a cut, and the cut adds cut_surface, c
   d.node_sets = {bottom_nodes};
   d.side_sets = {bottom};
   HexMesh m = to_mesh(d);
-  ToolMesh tool = hexcut_test::to_mesh(translated(hexcut_test::make_prism(24, 0.23, 1.0), Vec3(0.51, 0.47, -0.3)));
-  CutOptions o;
-  o.pillow = PillowMode::Always;
-  HexCutter<> cutter(DefaultWeights{}, o);
+  ToolMesh tool = hole_tool();
+  HexCutter<> cutter(DefaultWeights{}, pillowed());
   const CutReport& r = cutter.cut(m, tool);
   REQUIRE(r.valid);
   MeshData out = to_data(m);
@@ -187,11 +193,6 @@ TEST_CASE("sets: the input's sets survive a cut, and the cut adds cut_surface, c
   auto set_of = [](const auto& _sets, const std::string& _n) -> const auto* {
     for (const auto& s : _sets) if (s.name == _n) return &s;
     return static_cast<decltype(&_sets[0])>(nullptr);
-  };
-  auto centroid = [&](int c) {
-    Vec3 g = Vec3::Zero();
-    for (int i : out.hexes[c]) g += out.points[i] / 8.0;
-    return g;
   };
   // the element set: every surviving hex left of x = 0.5, pillow hexes with their parents
   const ElementSet* l = set_of(out.element_sets, "left");
@@ -252,7 +253,6 @@ TEST_CASE("sets: the input's sets survive a cut, and the cut adds cut_surface, c
   const ElementSet* pl = set_of(out.element_sets, "pillow_layer");
   REQUIRE(pl);
   CHECK(pl->cells.size() == cs->sides.size());  // one pillow hex per new boundary quad
-  (void)centroid;
   MESSAGE("cut_surface " << cs->sides.size() << " sides, pillow_layer " << pl->cells.size() << ", bottom side set "
                          << bottom.sides.size() << " -> " << bs->sides.size());
 }

@@ -4,9 +4,9 @@
 /// 1-component array an int property, a real one a double property, 3 components a Vec3
 /// property, anything else a std::vector<double> property; to_data() turns them back.
 #include <hexcut/Core/HexMeshT.hh>
+#include <hexcut/IO/CutSets.hh>
 #include <hexcut/IO/MeshData.hh>
 #include <algorithm>
-#include <map>
 
 namespace hexcut {
 
@@ -141,7 +141,7 @@ MeshData to_data(const HexMeshT<Traits>& _m) {
   // added), a side set the sides of surviving hexes that are still on the boundary
   const auto origin = _m.template find_vertex_property<int>("hexcut_origin_node");
   const auto changed = _m.template find_cell_property<int>("hexcut_changed");
-  std::vector<unsigned char> on_boundary;  // per output cell and local face, when a side set needs it
+  std::vector<std::array<int, 2>> bsides;  // the output's boundary sides, once a side set needs them
   for (const auto& [name, type] : _m.cell_properties().list()) {
     if (*type != typeid(int)) continue;
     const bool el = name.rfind("hexcut:elset:", 0) == 0, side = name.rfind("hexcut:side:", 0) == 0;
@@ -153,24 +153,15 @@ MeshData to_data(const HexMeshT<Traits>& _m) {
       d.element_sets.push_back(std::move(st));
       continue;
     }
-    if (on_boundary.empty()) {
-      on_boundary.assign(corder.size() * 6, 0);
-      static const int F[6][4] = {{0, 1, 2, 3}, {4, 7, 6, 5}, {0, 4, 5, 1}, {1, 5, 6, 2}, {2, 6, 7, 3}, {3, 7, 4, 0}};
-      std::map<std::array<int, 4>, int> count;
-      auto key = [&](std::size_t k, int f) {
-        std::array<int, 4> x;
-        for (int i = 0; i < 4; ++i) x[i] = d.hexes[k][F[f][i]];
-        std::sort(x.begin(), x.end());
-        return x;
-      };
-      for (std::size_t k = 0; k < corder.size(); ++k) for (int f = 0; f < 6; ++f) ++count[key(k, f)];
-      for (std::size_t k = 0; k < corder.size(); ++k) for (int f = 0; f < 6; ++f) on_boundary[6 * k + f] = count[key(k, f)] == 1;
-    }
+    if (bsides.empty()) bsides = boundary_sides(d);
     SideSet st{name.substr(12), {}};
     for (std::size_t k = 0; k < corder.size(); ++k) {
       const int mask = p[corder[k]];
       if (!mask || (changed.is_valid() && _m.property(changed)[corder[k]] == 2)) continue;
-      for (int f = 0; f < 6; ++f) if ((mask >> f & 1) && on_boundary[6 * k + f]) st.sides.push_back({int(k), f});
+      for (int f = 0; f < 6; ++f) {
+        const std::array<int, 2> sd{int(k), f};
+        if ((mask >> f & 1) && std::binary_search(bsides.begin(), bsides.end(), sd)) st.sides.push_back(sd);
+      }
     }
     d.side_sets.push_back(std::move(st));
   }
