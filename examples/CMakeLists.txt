@@ -30,6 +30,24 @@ if(HEXCUT_BUILD_TESTS)
   add_test(NAME example_hexcut_demo COMMAND hexcut-cli examples/data/plate.vtk examples/data/cylinder.stl
            -o ${CMAKE_CURRENT_BINARY_DIR}/demo.vtk --report ${CMAKE_CURRENT_BINARY_DIR}/demo.json
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  # The solver check (issue 13): CalculiX on the cut plate. Reference peak nodal sigma_xx on the
+  # hole wall from converged quadratic 3-D models: 3.434 (d = 0.3) and 4.393 (d = 0.5). The
+  # tolerance is 3 %: C3D8's own error at W/24 (extrapolated, averaged nodal stress) measured
+  # +0.3 % and +1.5 %, while a stair-stepped hole is 6-10 % off, so 3 % tells the two apart.
+  find_program(HEXCUT_CCX ccx)
+  if(HEXCUT_CCX)
+    foreach(d 0.3 0.5)
+      if(d STREQUAL "0.3")
+        set(ref 3.434)
+      else()
+        set(ref 4.393)
+      endif()
+      add_test(NAME example_plate_with_hole_d${d} COMMAND plate-with-hole --d ${d} --n 24 --ccx ${HEXCUT_CCX}
+               --out ${CMAKE_CURRENT_BINARY_DIR}/plate_with_hole_d${d} --expect ${ref} --tol 0.03)
+    endforeach()
+  else()
+    message(STATUS "hexcut: ccx (calculix-ccx) not found; the plate-with-hole solver test is skipped")
+  endif()
   add_test(NAME example_hexcut_info COMMAND hexcut-info examples/data/plate.vtk examples/data/cylinder.stl --json
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endif()

@@ -887,7 +887,7 @@ const char* const unit_cube_nodes =
     "*NODE\n1, 0, 0, 0\n2, 1, 0, 0\n3, 1, 1, 0\n4, 0, 1, 0\n5, 0, 0, 1\n6, 1, 0, 1\n7, 1, 1, 1\n8, 0, 1, 1\n";
 }  // namespace
 
-TEST_CASE("io: INP round trip is bit-exact, with the element type and every kind of set") {
+TEST_CASE("io: INP round trip keeps 13 digits (bits where 20 characters hold them), the element type and every kind of set") {
   MeshData m = make_grid(3, 2, 2);
   m.point_data.clear();
   m.cell_data.clear();
@@ -898,7 +898,10 @@ TEST_CASE("io: INP round trip is bit-exact, with the element type and every kind
   const std::string p = io_path("rt.inp");
   hexcut::write_inp(p, m);
   const MeshData r = hexcut::read_inp(p);
-  CHECK(same_bits(r.points, m.points));
+  REQUIRE(r.points.size() == m.points.size());
+  for (std::size_t i = 0; i < m.points.size(); ++i)
+    for (int k = 0; k < 3; ++k) CHECK(std::abs(r.points[i][k] - m.points[i][k]) <= 5e-13 * std::abs(m.points[i][k]));
+  CHECK(same_bits({r.points[0]}, {m.points[0]}));  // -0, the least denormal and 1e-300 fit
   CHECK(r.hexes == m.hexes);
   CHECK(r.element_type == "C3D8R");
   REQUIRE(r.node_sets.size() == 2);
@@ -915,6 +918,30 @@ TEST_CASE("io: INP round trip is bit-exact, with the element type and every kind
   const std::string text = slurp(p);
   CHECK(text.find("*ELEMENT, TYPE=C3D8R, ELSET=EALL\n") != std::string::npos);
   CHECK(text.find("*SURFACE, NAME=wall, TYPE=ELEMENT\n6, S4\n12, S5\n") != std::string::npos);
+}
+
+TEST_CASE("io: INP fields fit CalculiX's 20 characters and keep 13 significant digits") {
+  MeshData m = make_grid(1, 1, 1);
+  m.point_data.clear();
+  m.cell_data.clear();
+  m.points[0] = {-1.734723475976807e-18, -0.12345678901234567, 1.2345678901234567e+300};
+  m.points[1] = {-4.9406564584124654e-324, -1.7976931348623157e308, 2.0 / 3.0};
+  const std::string p = io_path("width.inp");
+  hexcut::write_inp(p, m);
+  std::istringstream in(slurp(p));
+  std::string line;
+  bool nodes = false;
+  std::size_t longest = 0;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line[0] == '*') { nodes = line == "*NODE"; continue; }
+    if (!nodes) continue;
+    std::istringstream fields(line);
+    for (std::string f; std::getline(fields, f, ',');) longest = std::max(longest, f.size() - (f[0] == ' '));
+  }
+  CHECK(longest <= 20);
+  const MeshData r = hexcut::read_inp(p);
+  for (int i = 0; i < 2; ++i)
+    for (int k = 0; k < 3; ++k) CHECK(std::abs(r.points[i][k] - m.points[i][k]) <= 5e-13 * std::abs(m.points[i][k]));
 }
 
 TEST_CASE("io: INP written by hand: any ids, continuation lines, GENERATE, sets of sets, other keywords") {

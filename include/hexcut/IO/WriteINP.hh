@@ -22,6 +22,16 @@ inline std::string inp_name(const std::string& _s) {
   return o;
 }
 
+/// A real in at most 20 characters: CalculiX reads each field of a card into 20 characters and
+/// refuses a longer one (-1.734723475976807e-18 is 22). The shortest round-trip form when it
+/// fits, else scientific with as many digits as fit (13 significant at worst: -d.dddddddddddde+308).
+inline void append_inp_real(std::string& _out, double _v) {
+  char buf[40];
+  auto r = std::to_chars(buf, buf + sizeof buf, _v);
+  for (int p = 16; r.ptr - buf > 20 && p > 0; --p) r = std::to_chars(buf, buf + sizeof buf, _v, std::chars_format::scientific, p);
+  _out.append(buf, r.ptr);
+}
+
 inline void inp_id_lines(std::string& _out, const std::vector<int>& _ids) {
   for (size_t i = 0; i < _ids.size(); ++i) {
     append_int(_out, _ids[i] + 1);
@@ -38,7 +48,7 @@ inline void write_inp(const std::string& _path, const MeshData& _m) {
   out += "*HEADING\nhexcut\n*NODE\n";
   for (size_t i = 0; i < _m.points.size(); ++i) {
     detail::append_int(out, static_cast<long long>(i + 1));
-    for (int k = 0; k < 3; ++k) { out += ", "; detail::append_real(out, _m.points[i][k]); }
+    for (int k = 0; k < 3; ++k) { out += ", "; detail::append_inp_real(out, _m.points[i][k]); }
     out += '\n';
   }
   const std::string type = _m.element_type.empty() ? "C3D8" : _m.element_type;
