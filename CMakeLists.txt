@@ -65,6 +65,22 @@ set_target_properties(hexcut_cgal PROPERTIES EXPORT_NAME cgal)
 
 include(hexcut_install)
 
+# --- API documentation: `cmake --build build --target docs` (when doxygen is installed) ---
+find_package(Doxygen QUIET)
+if(DOXYGEN_FOUND)
+  set(DOXYGEN_PROJECT_NAME hexcut)
+  set(DOXYGEN_PROJECT_BRIEF "Cut an all-hex mesh with a tool, exactly")
+  set(DOXYGEN_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/docs)
+  set(DOXYGEN_USE_MDFILE_AS_MAINPAGE README.md)
+  set(DOXYGEN_EXTRACT_ALL YES)          # many members are documented by their one-line comment
+  set(DOXYGEN_EXCLUDE_PATTERNS "*/internal/*")
+  set(DOXYGEN_GENERATE_LATEX NO)
+  set(DOXYGEN_WARN_IF_UNDOCUMENTED NO)
+  set(DOXYGEN_QUIET YES)
+  doxygen_add_docs(docs ${CMAKE_CURRENT_SOURCE_DIR}/include/hexcut ${CMAKE_CURRENT_SOURCE_DIR}/README.md
+                   WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR} COMMENT "hexcut API documentation")
+endif()
+
 if(HEXCUT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -2,9 +2,11 @@
 /// \file CutTraits.hh
 /// The policy bundle of a cut, one type a user derives from to override one member:
 ///
+/// \code
 ///   struct MyCut : hexcut::DefaultCutTraits { using Weights = hexcut::FixedWeightsT<5, 2>; };
 ///   struct MyPaths : hexcut::DefaultCutTraits {
 ///     template <class W> using PathFinder = hexcut::DijkstraPathFinder_for<W>; };
+/// \endcode
 ///
 /// Members: `Kernel<ToolMesh>` (intersection kernel), `PathFinder<Weights>` (edge matching),
 /// `FaceMatcher<Weights>` (face matching), `Quality` (metric), `Weights` (lambda and a).
