@@ -23,6 +23,8 @@ public:
   virtual const std::type_info& type() const = 0;
   /// Copies entry _from to entry _to (new entities inheriting a neighbour's data).
   virtual void copy(std::size_t _from, std::size_t _to) = 0;
+  /// A deep copy (a mesh copied whole, e.g. to cut again from the same input).
+  virtual std::unique_ptr<BasePropertyArray> clone() const = 0;
 
 private:
   std::string name_;
@@ -42,6 +44,7 @@ public:
   }
   const std::type_info& type() const override { return typeid(T); }
   void copy(std::size_t _from, std::size_t _to) override { data_[_to] = data_[_from]; }
+  std::unique_ptr<BasePropertyArray> clone() const override { return std::make_unique<PropertyArrayT>(*this); }
   std::vector<T>& data() { return data_; }
   const std::vector<T>& data() const { return data_; }
 
@@ -73,6 +76,17 @@ template <class T> using CellPropertyT = PropertyHandleT<T, CellTag>;
 /// The properties of one entity kind.
 class PropertyContainer {
 public:
+  PropertyContainer() = default;
+  PropertyContainer(PropertyContainer&&) = default;
+  PropertyContainer& operator=(PropertyContainer&&) = default;
+  /// Deep copies: the same handles stay valid in the copy.
+  PropertyContainer(const PropertyContainer& _o) {
+    for (const auto& p : _o.props_) props_.push_back(p ? p->clone() : nullptr);
+  }
+  PropertyContainer& operator=(const PropertyContainer& _o) {
+    if (this != &_o) { PropertyContainer c(_o); *this = std::move(c); }
+    return *this;
+  }
   template <class T>
   int add(const std::string& _name, const T& _def, std::size_t _n) {
     for (std::size_t i = 0; i < props_.size(); ++i)
