@@ -23,7 +23,7 @@ namespace {
 struct Args {
   std::string input, output, report, nages;
   std::vector<std::string> tools;
-  bool keep_invalid = false, relax = true, pillow_corners = true, provenance = true;
+  bool keep_invalid = false, relax = true, pillow_corners = true, provenance = true, refine = true;
   double lambda = 3.0, a = 3.0;
   hexcut::PillowMode pillow = hexcut::PillowMode::Auto;
   bool binary = false, quiet = false;
@@ -60,6 +60,8 @@ const char* const help_text =
     "  --min-sj Q           exit 1 (the output still written) when its least scaled Jacobian\n"
     "                       is below Q, 0 to 1\n"
     "  --no-relax           no validity fallback (the report then shows the first result)\n"
+    "  --no-refine          no local 3-refinement where the tool curves more tightly than the\n"
+    "                       cells can follow (radius under 2.5 cell sizes)\n"
     "  --keep-invalid       write OUTPUT even when no valid mesh was reached, the bad hexes\n"
     "                       flagged in the cell array hexcut_invalid (still exit 3)\n"
     "  --no-provenance      no hexcut_* arrays (origin, changed, sj per hex; origin, entity per\n"
@@ -102,6 +104,7 @@ Args parse(int argc, char** argv) {
     else if (s == "-t" || s == "--tool") a.tools.push_back(value());
     else if (s == "--keep-invalid") a.keep_invalid = true;
     else if (s == "--no-relax") a.relax = false;
+    else if (s == "--no-refine") a.refine = false;
     else if (s == "--no-pillow-corners") a.pillow_corners = false;
     else if (s == "--no-provenance") a.provenance = false;
     else if (s == "--lambda") a.lambda = number("--lambda", value());
@@ -252,6 +255,7 @@ int main(int argc, char** argv) {
     opt.check_tool = false;         // checked above, with the file names
     opt.throw_if_invalid = false;   // exit 3 below, or --keep-invalid
     opt.relax.enabled = args.relax;
+    opt.refinement.enabled = args.refine;
     opt.pillow_corners = args.pillow_corners;
     opt.provenance = args.provenance;
     if (std::getenv("HEXCUT_DEBUG")) opt.on_debug = [](const std::string& s) { std::fprintf(stderr, "%s\n", s.c_str()); };

@@ -69,6 +69,23 @@ inline Soup make_prism(int _n, double _r = 1.0, double _h = 1.0) {
   return s;
 }
 
+/// Torus round the z axis through _c: major radius _R, minor _r, _nu x _nv quads, outward.
+inline Soup make_torus(double _R, double _r, int _nu, int _nv, const Vec3& _c = Vec3(0, 0, 0)) {
+  Soup s;
+  for (int i = 0; i < _nu; ++i)
+    for (int j = 0; j < _nv; ++j) {
+      const double u = 2.0 * M_PI * i / _nu, w = 2.0 * M_PI * j / _nv;
+      s.v.push_back(_c + Vec3((_R + _r * std::cos(w)) * std::cos(u), (_R + _r * std::cos(w)) * std::sin(u), _r * std::sin(w)));
+    }
+  auto id = [&](int i, int j) { return (i % _nu) * _nv + (j % _nv); };
+  for (int i = 0; i < _nu; ++i)
+    for (int j = 0; j < _nv; ++j) {
+      s.f.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      s.f.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  return s;
+}
+
 /// The prism over an outline in the plane z = 0 (counter-clockwise seen from +z), from
 /// z = 0 to z = _h, its caps fanned from the outline's centroid, or from _fan when the outline
 /// is star-shaped only from there.

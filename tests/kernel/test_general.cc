@@ -409,6 +409,108 @@ TEST_CASE("general: a pocket with vertical fillets is valid; its floor loop, ben
                                                 << ", relaxed " << r.relaxed.size());
 }
 
+TEST_CASE("general: a ring groove of minor radius 2 h is refined locally; its surface then follows the torus") {
+  // cube 16^3 (h = 1/16); a torus R = 0.3, r = 2 h round the vertical axis through the top
+  // face's centre: its lower half is a ring groove. Quads of edge h on curvature 1/(2 h) stray
+  // k h^2 / 4 = h / 8 from it along a diagonal; RefineOptions::chord_tol (0.1 h) asks for
+  // refinement there, which must bring every cut face's centre and diagonal midpoints within
+  // 0.05 h and stay valid. Without it the same cut is 0.1 h off.
+  const double h = 1.0 / 16, R = 0.3, r = 2 * h;
+  const Vec3 c(0.5, 0.5, 1.0);
+  ToolMesh tool = hexcut_test::to_mesh(hexcut_test::make_torus(R, r, 160, 48, c));
+  auto off_torus = [&](const Vec3& p) {
+    const Vec3 q = p - c;
+    return std::abs(std::hypot(std::hypot(q.x(), q.y()) - R, q.z()) - r);
+  };
+  auto worst_chord = [&](const HexMesh& m) {
+    double worst = 0;
+    for (FaceHandle f : m.boundary_faces()) {
+      std::array<Vec3, 4> x;
+      for (int i = 0; i < 4; ++i) x[i] = m.point(m.face_vertices(f)[i]);
+      bool on_cube = false;  // a face on the cube's own planes is not the cut's
+      for (int d = 0; d < 3 && !on_cube; ++d)
+        for (double side : {0.0, 1.0})
+          on_cube = on_cube || (std::abs(x[0][d] - side) < 1e-9 && std::abs(x[1][d] - side) < 1e-9 &&
+                                std::abs(x[2][d] - side) < 1e-9 && std::abs(x[3][d] - side) < 1e-9);
+      if (on_cube) continue;
+      for (const Vec3& p : {Vec3(0.25 * (x[0] + x[1] + x[2] + x[3])), Vec3(0.5 * (x[0] + x[2])), Vec3(0.5 * (x[1] + x[3]))})
+        worst = std::max(worst, off_torus(p));
+    }
+    return worst / h;
+  };
+  double off[2];
+  for (int refine = 1; refine >= 0; --refine) {
+    HexMesh m = to_mesh(make_grid(16, 16, 16));
+    CutOptions o;
+    o.throw_if_invalid = false;
+    o.refinement.enabled = refine;
+    HexCutter<> cutter(DefaultWeights{}, o);
+    const CutReport& rep = cutter.cut(m, tool);
+    REQUIRE(rep.valid);
+    const Verdict v = judge(m, tool);
+    CHECK(v.inverted == 0);
+    CHECK(v.inside == 0);
+    CHECK(v.open_edges == 0);
+    CHECK(v.min_sj > 0.2);
+    CHECK((rep.refined_hexes > 0) == bool(refine));
+    off[refine] = worst_chord(m);
+    MESSAGE("ring groove, refinement " << std::string(refine ? "on" : "off") << ": " << rep.refined_hexes << " hexes refined, "
+                                       << rep.n_hex_out << " out, cut faces within " << off[refine] << " h, SJ min " << v.min_sj);
+  }
+  CHECK(off[1] < 0.05);  // measured 0.021 h
+  CHECK(off[0] > 0.08);  // measured 0.100 h: the bound above fails without refinement
+}
+
+TEST_CASE("general: a cut that lets features go is made again on a refined mesh, and the better one kept") {
+  // The narrow spike of the two overlapping blind holes above (27 degrees, three rotations),
+  // with the validity fallback on: the unrefined cut has rim arcs without a path or loosened
+  // curve nodes. RefineOptions::retry cuts again from the input refined round the whole tool;
+  // the kept result is never worse than the first by detail::better_cut (valid, then fewer
+  // features given up, then the least scaled Jacobian), and says `refine` when it is the second.
+  const double h = 1.0 / 24;
+  MeshData grid = make_grid(24, 24, 8, Vec3(0, 0, 0), Vec3(1, 1, 1.0 / 3));
+  std::size_t kept_refined = 0, tried = 0;
+  for (double phi : {10.0, 37.0, 64.0}) {
+    const double ra = 3.3 * h, rb = 2.9 * h, alpha = 27.0;
+    const double d = std::sqrt(ra * ra + rb * rb + 2 * ra * rb * std::cos(alpha * M_PI / 180));
+    Vec3 mid;
+    auto outline = hexcut_test::two_disc_outline(Vec3(-0.45 * d, 0, 0), ra, Vec3(0.55 * d, 0, 0), rb, 48, &mid);
+    auto s = hexcut_test::make_outline_prism(outline, 1.0, &mid);
+    ToolMesh tool = hexcut_test::to_mesh(transformed(s, rot_z(phi), Vec3(0.5, 0.5, 1.0 / 3 - 4.8 * h)));
+    CutReport rep[2];
+    for (int retry = 0; retry < 2; ++retry) {
+      CutOptions o;
+      o.throw_if_invalid = false;
+      o.refinement.retry = retry;
+      HexMesh m = to_mesh(grid);
+      HexCutter<> cutter(DefaultWeights{}, o);
+      rep[retry] = cutter.cut(m, tool);
+      if (rep[retry].valid) {
+        const Verdict v = judge(m, tool);
+        CHECK(v.inverted == 0);
+        CHECK(v.inside == 0);
+        CHECK(v.open_edges == 0);
+      }
+    }
+    const bool second = !rep[1].relaxed.empty() && rep[1].relaxed.front().step == "refine";
+    if (detail::gave_up_features(rep[0])) {
+      ++tried;
+      CHECK(!detail::better_cut(rep[0], rep[1]));
+      if (second) {
+        ++kept_refined;
+        CHECK(rep[1].refined_hexes > 0);
+      }
+    } else {
+      CHECK(!second);
+    }
+    MESSAGE("spike at " << phi << " deg: first cut " << std::string(rep[0].valid ? "valid" : "invalid") << ", "
+                        << rep[0].relaxed.size() << " relaxed; kept " << std::string(second ? "the refined one" : "the first") << ", "
+                        << rep[1].relaxed.size() << " relaxed, " << rep[1].refined_hexes << " hexes refined");
+  }
+  CHECK(tried > 0);
+  MESSAGE("refined cut kept in " << kept_refined << " of " << tried);
+}
+
 TEST_CASE("general: a void between the nodes of one hex is refused, not ignored") {
   HexMesh m = to_mesh(make_grid(3, 3, 3));
   ToolMesh t = hexcut_test::to_mesh(hexcut_test::make_cube(Vec3(0.45, 0.45, 0.45), Vec3(0.55, 0.55, 0.55)));

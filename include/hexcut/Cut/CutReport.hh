@@ -30,6 +30,7 @@ struct StageReport {
 
 struct CutReport {
   std::size_t n_hex_in = 0, n_hex_out = 0, n_nodes_in = 0, n_nodes_out = 0;
+  std::size_t refined_hexes = 0;  ///< input hexes the local refinement split (LocalRefinement.hh)
   double h = 0;
   bool unchanged = false;  ///< the tool missed the mesh
   std::string notice;
@@ -90,6 +91,7 @@ inline std::string to_json(const CutReport& _r) {
   s += "  \"n_hex_out\": " + std::to_string(_r.n_hex_out) + ",\n";
   s += "  \"n_nodes_in\": " + std::to_string(_r.n_nodes_in) + ",\n";
   s += "  \"n_nodes_out\": " + std::to_string(_r.n_nodes_out) + ",\n";
+  s += "  \"refined_hexes\": " + std::to_string(_r.refined_hexes) + ",\n";
   s += "  \"h\": " + jnum(_r.h) + ",\n";
   s += "  \"unchanged\": " + std::string(_r.unchanged ? "true" : "false") + ",\n";
   if (!_r.notice.empty()) s += "  \"notice\": " + detail::jstr(_r.notice) + ",\n";

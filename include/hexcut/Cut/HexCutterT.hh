@@ -17,6 +17,7 @@
 #include <hexcut/Cut/CutTraits.hh>
 #include <hexcut/Cut/EdgeMatching.hh>
 #include <hexcut/Cut/FaceMatching.hh>
+#include <hexcut/Cut/LocalRefinement.hh>
 #include <hexcut/Cut/Nages.hh>
 #include <hexcut/Cut/Pillowing.hh>
 #include <hexcut/Cut/PointMatching.hh>
@@ -64,6 +65,7 @@ struct CutOptions {
   double thin_wall = 2.0;
   double active_distance = 2.5;     ///< input nodes farther than this (x h) from the tool keep their coordinates
   EdgeMatchOptions edge_matching;   ///< path search window, re-matching rounds (EdgeMatching.hh)
+  RefineOptions refinement;         ///< 3-refinement where the tool curves tightly (LocalRefinement.hh)
   /// Add the provenance arrays (hexcut_origin_cell, hexcut_changed, hexcut_sj per hex;
   /// hexcut_origin_node, hexcut_entity per node) and interpolate real point data at moved and
   /// new nodes (Provenance.hh). Off: point data is copied from the node a new one grew from.
@@ -233,6 +235,32 @@ private:
   std::vector<NodeConstraint> final_constraint_;  ///< per vertex after the cut (provenance)
 };
 
+namespace detail {
+/// A cut let a feature go: relaxation freed feature nodes (loosen, unmatch_*), a curve had no
+/// path, or no valid mesh was reached. (widen only lets more nodes move.)
+inline bool gave_up_features(const CutReport& _r) {
+  if (_r.unchanged) return false;
+  if (!_r.valid) return true;
+  for (const auto& e : _r.relaxed)
+    if (e.step != "widen") return true;
+  return false;
+}
+/// Whether cut _a is better than _b: valid first, then fewer features given up (unmatched
+/// first, loosened next), then the higher least scaled Jacobian.
+inline bool better_cut(const CutReport& _a, const CutReport& _b) {
+  if (_a.valid != _b.valid) return _a.valid;
+  auto count = [](const CutReport& _r, bool _unmatch) {
+    std::size_t n = 0;
+    for (const auto& e : _r.relaxed)
+      n += _unmatch ? (e.step.rfind("unmatch", 0) == 0 || e.step == "no_path") : e.step == "loosen";
+    return n;
+  };
+  if (count(_a, true) != count(_b, true)) return count(_a, true) < count(_b, true);
+  if (count(_a, false) != count(_b, false)) return count(_a, false) < count(_b, false);
+  return _a.quality.min > _b.quality.min;
+}
+}  // namespace detail
+
 /// A cutter with the default policies: `hexcut::HexCutter<> cutter; cutter.cut(mesh, tool);`
 template <class Mesh, class Traits>
 const CutReport& HexCutterT<Mesh, Traits>::cut(Mesh& _m, const ToolMesh& _tool) {
@@ -297,13 +325,54 @@ const CutReport& HexCutterT<Mesh, Traits>::cut(Mesh& _m, const ToolMesh& _tool) 
     for (auto& r : report_.relaxed) r.at = frame_.to_world(r.at);
     for (auto& g : report_.worst_centres) g = frame_.to_world(g);
   };
+  // The validity fallback's refinement step: a cut that had to let a feature go, or found no
+  // valid mesh, is made again from the input refined round the whole tool; the better stays.
+  const bool want_throw = opt_.throw_if_invalid;
+  const bool may_retry = opt_.refinement.enabled && opt_.refinement.retry && !opt_.refinement.force;
+  std::optional<Mesh> input;
+  if (may_retry) input = _m;  // in the frame
+  opt_.throw_if_invalid = false;
+  const CutReport fresh = report_;  // what a second attempt starts from
   try {
     cut_in_frame(_m, tool);
+    if (may_retry && detail::gave_up_features(report_)) {
+      CutReport first = report_;
+      Nages first_nages = nages_;
+      std::vector<NodeConstraint> first_constraint = final_constraint_;
+      Mesh first_mesh = std::move(_m);
+      _m = std::move(*input);
+      report_ = fresh;
+      opt_.refinement.force = true;
+      try {
+        cut_in_frame(_m, tool);
+      } catch (...) {
+        opt_.refinement.force = false;
+        throw;
+      }
+      opt_.refinement.force = false;
+      if (detail::better_cut(report_, first)) {
+        char why[160];
+        std::snprintf(why, sizeof why, "the unrefined cut %s; cut again with %zu hexes refined",
+                      first.valid ? "let features go" : "reached no valid mesh", report_.refined_hexes);
+        report_.relaxed.insert(report_.relaxed.begin(), RelaxedEntity{"refine", "region", -1, Vec3::Zero(), why});
+        report_.seconds_total += first.seconds_total;
+      } else {
+        const double t = report_.seconds_total;
+        _m = std::move(first_mesh);
+        report_ = std::move(first);
+        report_.seconds_total += t;
+        nages_ = std::move(first_nages);
+        final_constraint_ = std::move(first_constraint);
+      }
+    }
   } catch (...) {
+    opt_.throw_if_invalid = want_throw;
     back();
     throw;
   }
+  opt_.throw_if_invalid = want_throw;
   back();
+  if (!report_.valid && want_throw) throw InvalidCutError(report_.invalid_reason);
   if (opt_.provenance) end_provenance<Quality>(_m, snapshot, final_constraint_, report_.h);
   report_.seconds_total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_all).count();
   return report_;
@@ -321,12 +390,22 @@ const CutReport& HexCutterT<Mesh, Traits>::cut_in_frame(Mesh& _m, const ToolMesh
     fg = build_feature_graph(_tool, opt_.feature_angle_deg);
     tk = std::make_unique<Kernel>(_tool);
     tk->set_patches(fg.face_patch, fg.n_patches);
+    st.counts = {{"tool_feature_curves", double(fg.curves.size())}, {"tool_corners", double(fg.corners.size())}};
+  });
+  // ---- stage 0: local refinement where the tool curves too tightly for the cells ----
+  timed("refine", [&](StageReport& st) {
+    const RefineStats r = refine_near_curvature(_m, _tool, fg.face_patch, *tk, opt_.refinement);
+    report_.refined_hexes = r.refined_hexes;
+    st.counts = {{"marked_nodes", double(r.marked)}, {"closure_nodes", double(r.closure)},
+                 {"refined_hexes", double(r.refined_hexes)}, {"new_hexes", double(r.new_hexes)},
+                 {"min_radius_h", r.min_radius_h}};
+  });
+  timed("boundary", [&](StageReport& st) {
     bm = build_boundary_model(_m, opt_.feature_angle_deg);
     bk = std::make_unique<Kernel>(bm.surface);
     bk->set_patches(bm.surface_face_patch, bm.n_patches);
     report_.h = bm.h;
-    st.counts = {{"tool_feature_curves", double(fg.curves.size())}, {"tool_corners", double(fg.corners.size())},
-                 {"mesh_boundary_patches", double(bm.n_patches)}, {"mesh_sharp_curves", double(bm.sharp_curves.size())}};
+    st.counts = {{"mesh_boundary_patches", double(bm.n_patches)}, {"mesh_sharp_curves", double(bm.sharp_curves.size())}};
   });
   {
     // Mesh and tool at scales a million apart: the tool cannot be resolved by the cells, and the
