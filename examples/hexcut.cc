@@ -236,12 +236,13 @@ int main(int argc, char** argv) {
     const std::size_t mirrored = hexes_in.mirrored.size();
     lap("read_mesh");
     std::vector<hexcut::ToolMesh> tools;
+    std::vector<std::string> tool_names;  // per cut: the file, and the shell when split
     for (const auto& tp : args.tools) {
-      tools.push_back(hexcut::read_tool(tp));
+      hexcut::ToolMesh t = hexcut::read_tool(tp);
       lap("read_tool");
-      hexcut::check_tool(tools.back(), tp);
-      if (auto bad = hexcut::CgalKernelT<hexcut::ToolMesh>::self_intersection(tools.back()))
-        throw hexcut::ToolError(tp + ": " + *bad);
+      // shells of one file that overlap one another mean their union: one cut after the other
+      for (auto& s : hexcut::sound_tools<hexcut::CgalKernelT<hexcut::ToolMesh>>(std::move(t), tp, &tool_names))
+        tools.push_back(std::move(s));
       lap("check_tool");
     }
     const std::vector<hexcut::GroupName> group_names = in.group_names;  // the mesh keeps no names
@@ -279,7 +280,7 @@ int main(int argc, char** argv) {
       hexcut::CutReport r = cutter.cut(mesh, tools[k]);
       lap("cut");
       if (!args.nages.empty()) hexcut::write_nages_vtk(args.nages, cutter.nages(), tools[k]);
-      if (!r.notice.empty()) notices.push_back(tools.size() > 1 ? args.tools[k] + ": " + r.notice : r.notice);
+      if (!r.notice.empty()) notices.push_back(tools.size() > 1 ? tool_names[k] + ": " + r.notice : r.notice);
       changed = changed || !r.unchanged;
       if (k == 0) rep = std::move(r);
       else {

@@ -46,9 +46,8 @@ int main(int argc, char** argv) {
     hexcut::ToolReport tr{};
     if (!tool_path.empty()) {
       hexcut::ToolMesh tool = hexcut::read_tool(tool_path);
-      hexcut::check_tool(tool, tool_path);
-      if (auto bad = hexcut::CgalKernelT<hexcut::ToolMesh>::self_intersection(tool))
-        throw hexcut::ToolError(tool_path + ": " + *bad);
+      // refused as hexcut would refuse it (overlapping shells pass: hexcut cuts them in turn)
+      (void)hexcut::sound_tools<hexcut::CgalKernelT<hexcut::ToolMesh>>(tool, tool_path);
       tr = hexcut::inspect_tool(tool);
       std::string s = "{\"n_vertices\": " + std::to_string(tr.n_vertices) + ", \"n_faces\": " + std::to_string(tr.n_faces) +
                       ", \"closed\": " + (tr.closed ? "true" : "false") + ", \"volume\": ";

@@ -13,3 +13,4 @@
 #include <hexcut/Quality/QualityStats.hh>
 #include <hexcut/Tool/ReadTool.hh>
 #include <hexcut/Tool/ToolCheck.hh>
+#include <hexcut/Tool/ToolShells.hh>

@@ -115,7 +115,10 @@ write("empty.stl", "")
 write("garbage.stl", bytes(rng.randrange(256) for _ in range(4096)), "wb")
 write("open.stl", stl(box(*corner, drop=5)))                           # no top face
 write("inverted.stl", stl(box(*corner, flip=True)))
-write("self_intersecting.stl", stl(box((0.2, 0.2, 0.2), (0.7, 0.7, 0.7)) + box((0.45, 0.45, 0.45), (0.95, 0.95, 0.95))))
+# one shell through itself: a box's top corner pulled down through its bottom (two overlapping
+# closed shells are a union, which hexcut cuts one after the other: see validity_cli.sh)
+folded = [tuple((0.45, 0.45, 0.05) if v == (0.7, 0.7, 0.7) else v for v in t) for t in box((0.2, 0.2, 0.2), (0.7, 0.7, 0.7))]
+write("self_intersecting.stl", stl(folded))
 write("misses.stl", stl(box((3, 3, 3), (4, 4, 4))))
 write("swallows.stl", stl(box((-1, -1, -1), (2, 2, 2))))
 PY

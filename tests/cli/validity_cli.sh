@@ -8,7 +8,9 @@
 #     hexcut_invalid, and the report says "valid": false;
 #  3. the demo plate cut by a second cylinder beside the first, one run after the other: exit 0;
 #  4. both holes in one run (TOOL TOOL2, and again with -t): exit 0, "valid": true, and the same
-#     hex count as the two runs of 3.
+#     hex count as the two runs of 3;
+#  5. two overlapping cylinders in one file: their union, cut one after the other, byte for byte
+#     the output of the two files in one run.
 # Prints one line per check; exits 0 iff every check passed.
 set -uo pipefail
 cut=${1:?usage: validity_cli.sh HEXCUT DATA_DIR}
@@ -44,6 +46,12 @@ def prism_stl(cx, cy, r=0.12, z0=-0.2, z1=0.7, n=48):
     return "\n".join(s + ["endsolid c"]) + "\n"
 open(d + "/left.stl", "w").write(prism_stl(0.26, 0.5))
 open(d + "/right.stl", "w").write(prism_stl(0.74, 0.5))
+# two cylinders that overlap (r 0.12, centres 0.16 apart) in one file: their union
+def body(t):
+    return t[t.index("\n") + 1:t.rindex("endsolid")]
+open(d + "/a.stl", "w").write(prism_stl(0.42, 0.5))
+open(d + "/b.stl", "w").write(prism_stl(0.58, 0.5))
+open(d + "/ab.stl", "w").write("solid c\n" + body(prism_stl(0.42, 0.5)) + body(prism_stl(0.58, 0.5)) + "endsolid c\n")
 PY
 
 # 1. the void: exit 3, one line, no output
@@ -83,6 +91,19 @@ for form in positional option; do
   elif [ "$n2" != "$nseq" ]; then bad "two tools ($form)" "$n2 hexes, the two runs gave $nseq"
   else ok "two tools in one run ($form): valid, $n2 hexes as in two runs"; fi
 done
+
+# 5. two overlapping shells in one file are their union: cut one after the other, the same
+#    mesh as the two files in one run
+"$cut" "$data/plate.vtk" "$tmp/a.stl" "$tmp/b.stl" -o "$tmp/ab2.vtk" --report "$tmp/ab2.json" > /dev/null 2>&1
+"$cut" "$data/plate.vtk" "$tmp/ab.stl" -o "$tmp/ab1.vtk" --report "$tmp/ab1.json" > /dev/null 2> "$tmp/err"
+rc=$?
+na=$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['n_hex_out'])" "$tmp/ab2.json" 2>/dev/null)
+nb=$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['n_hex_out'])" "$tmp/ab1.json" 2>/dev/null)
+if [ $rc != 0 ]; then bad "overlapping shells" "exit $rc: $(head -c 200 "$tmp/err")"
+elif ! grep -q '"valid": true' "$tmp/ab1.json"; then bad "overlapping shells" "report not valid"
+elif [ -z "$nb" ] || [ "$nb" != "$na" ]; then bad "overlapping shells" "$nb hexes, the two files gave $na"
+elif ! cmp -s "$tmp/ab1.vtk" "$tmp/ab2.vtk"; then bad "overlapping shells" "the mesh differs from the two files' cut"
+else ok "two overlapping shells in one file: cut in turn, valid, $nb hexes, the same file as from two tool files"; fi
 
 [ $fail = 0 ] && echo "validity_cli: all passed" || echo "validity_cli: some checks FAILED"
 exit $fail

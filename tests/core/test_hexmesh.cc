@@ -106,7 +106,7 @@ TEST_CASE("properties follow cells and vertices through deletion and garbage col
   CHECK(removed == 8);
 }
 
-TEST_CASE("moving nodes keeps the topology; adding cells and update_topology rebuilds it") {
+TEST_CASE("moving nodes keeps the topology, adding cells and update_topology rebuilds it") {
   HexMesh m = to_mesh(make_grid(2, 1, 1));
   auto nf = m.n_faces();
   m.set_point(VertexHandle(1), Vec3(0.6, 0.1, 0.05));

@@ -146,7 +146,7 @@ TEST_CASE("cost A*: the same cases as the paper's A*, found exactly") {
   for (int v : pb) CHECK_FALSE(g5.blocked[v]);
 }
 
-TEST_CASE("cost A* pays every term along the whole path; the paper's A* only at its front") {
+TEST_CASE("cost A* pays every term along the whole path, the paper's A* only at its front") {
   // Two rows between the ends of a straight curve 0.1 above row A (y = 0) and 0.9 below row
   // B (y = 1): row A's edges carry an extra cost of 0.5 each (a crease cost), row B's none.
   // Summed along the path, row A costs 10 + 3 * 0.1 * 10 + 5 = 18 and row B 10 + 3 * 0.9 * 10

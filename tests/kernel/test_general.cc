@@ -145,7 +145,7 @@ TEST_CASE("general: a tool coplanar with the boundary and on grid planes cuts ex
   CHECK(on_planes == 2 * 9 * 5 - 9);  // the grid nodes of the two new faces, their common line once
 }
 
-TEST_CASE("general: a box pocket in general orientation is valid; its staircase corners are pillowed") {
+TEST_CASE("general: a box pocket in general orientation is valid, its staircase corners are pillowed") {
   // plate 16x16x6 of [0,1]^2 x [0,0.4]; a box pocket rotated 23 degrees about z, 0.21 deep
   MeshData grid = make_grid(16, 16, 6, Vec3(0, 0, 0), Vec3(1, 1, 0.4));
   auto box = hexcut_test::make_cube(Vec3(-0.22, -0.16, -0.21), Vec3(0.22, 0.16, 0.3));
@@ -197,6 +197,9 @@ TEST_CASE("general: a rib 1.4 h thick between two pockets, at an angle to the gr
     CutOptions o;
     o.thin_wall = _thin_wall;
     o.throw_if_invalid = false;
+    // the control isolates the thin-wall rule: the refinement retry (RefineOptions::retry)
+    // would rescue the rib too, cutting again with cells a third the size (measured: whole)
+    o.refinement.retry = _thin_wall > 0;
     HexCutter<> cutter(DefaultWeights{}, o);
     _r = cutter.cut(_m, tool);
   };
@@ -357,7 +360,7 @@ TEST_CASE("general: two overlapping blind holes: the floor arcs whose ends nearl
   MESSAGE("rim arcs without a path: " << il_failed << " of 12");
 }
 
-TEST_CASE("general: a pocket with vertical fillets is valid; its floor loop, bends included, near the mesh") {
+TEST_CASE("general: a pocket with vertical fillets is valid, its floor loop, bends included, near the mesh") {
   // plate 20^3 of [0,1]^3 (h = 0.05); a pocket 7.8 h x 9 h, 2.6 h deep, rotated 68 degrees,
   // its vertical edges rounded to 2.6 h. The floor loop bends by 90 degrees within 4 h at each
   // corner. The cut must be valid with SJ min > 0.2. Exactness at the bends is not reached yet:
@@ -409,7 +412,7 @@ TEST_CASE("general: a pocket with vertical fillets is valid; its floor loop, ben
                                                 << ", relaxed " << r.relaxed.size());
 }
 
-TEST_CASE("general: a ring groove of minor radius 2 h is refined locally; its surface then follows the torus") {
+TEST_CASE("general: a ring groove of minor radius 2 h is refined locally, and its surface then follows the torus") {
   // cube 16^3 (h = 1/16); a torus R = 0.3, r = 2 h round the vertical axis through the top
   // face's centre: its lower half is a ring groove. Quads of edge h on curvature 1/(2 h) stray
   // k h^2 / 4 = h / 8 from it along a diagonal; RefineOptions::chord_tol (0.1 h) asks for

@@ -336,7 +336,7 @@ TEST_CASE("nages: a short spur hanging off an intersection line is pruned, a loo
   CHECK(std::count(dead.begin(), dead.end(), 1) == 0);
 }
 
-TEST_CASE("nages: two points found for one place are merged; the exact one and the edges' ends stay") {
+TEST_CASE("nages: two points found for one place are merged, the exact one and the edges' ends stay") {
   // an il junction (point 0) found 0.006 apart from where a tool edge (ge) pierces the
   // boundary (point 1), with a stub edge between them; point 2 is 0.2 away and stays
   Nages N;

@@ -8,7 +8,7 @@
 /// strays from it by the sagitta of its diagonal (sqrt 2 h), k h^2 / 4. Where that exceeds
 /// `chord_tol` h (with h the local edge length), the nodes within `band` h of the tool are
 /// marked; refinement cuts that error ninefold. Curvature is read off the tool at the scale of
-/// the cells (tool_face_curvature).
+/// the cells (detail::ToolCurvature).
 ///
 /// Everything on the mesh follows the split (its dynamic properties, so provenance and sets):
 /// a child hex inherits its parent's cell properties, with side-set masks moved onto the child
@@ -53,48 +53,60 @@ struct RefineStats {
 
 namespace detail {
 
-/// Per tool face: its curvature at the scale of the cells, the largest angle between its normal
-/// and that of a face of the same smooth patch 0.5 to 1.5 `_scale` away, over their distance.
-/// Read at that scale, the estimate is what a quad of that size sees, and the noise of small
-/// or uneven triangles (whose normals tilt a little each way) averages out; a crease between
-/// patches is a feature curve, not curvature. The search from a face stops after 4096 faces.
-inline std::vector<double> tool_face_curvature(const ToolMesh& _t, const std::vector<int>& _face_patch, double _scale) {
-  const std::size_t nf = _t.n_faces();
-  std::vector<double> k(nf, 0.0);
-  std::vector<Vec3> c(nf), n(nf);
-  std::vector<std::array<int, 3>> nb(nf, {-1, -1, -1});
-  for (auto f : _t.faces()) {
-    std::array<Vec3, 3> v;
-    int i = 0;
-    for (auto vh : _t.fv_range(f)) { const auto& p = _t.point(vh); v[i++] = Vec3(p[0], p[1], p[2]); }
-    c[f.idx()] = (v[0] + v[1] + v[2]) / 3.0;
-    const Vec3 nn = (v[1] - v[0]).cross(v[2] - v[0]);
-    n[f.idx()] = nn.norm() > 0 ? Vec3(nn.normalized()) : Vec3::Zero();
-    i = 0;
-    for (auto heh : _t.fh_range(f)) {
-      auto g = _t.opposite_face_handle(heh);
-      nb[f.idx()][i++] = g.is_valid() ? g.idx() : -1;
+/// Tool face curvature at the scale of the cells: for a face, the largest angle between its
+/// normal and that of a face of the same smooth patch 0.5 to 1.5 `scale` away, over their
+/// distance. Read at that scale, the estimate is what a quad of that size sees, and the noise
+/// of small or uneven triangles (whose normals tilt a little each way) averages out; a crease
+/// between patches is a feature curve, not curvature. Computed on demand (only the faces
+/// nearest to mesh nodes are asked) and kept; a search stops after 4096 faces.
+class ToolCurvature {
+public:
+  ToolCurvature(const ToolMesh& _t, const std::vector<int>& _face_patch, double _scale)
+      : patch_(_face_patch), scale_(_scale), k_(_t.n_faces(), -1.0), c_(_t.n_faces()), n_(_t.n_faces()),
+        nb_(_t.n_faces(), {-1, -1, -1}), seen_(_t.n_faces(), -1) {
+    for (auto f : _t.faces()) {
+      std::array<Vec3, 3> v;
+      int i = 0;
+      for (auto vh : _t.fv_range(f)) { const auto& p = _t.point(vh); v[i++] = Vec3(p[0], p[1], p[2]); }
+      c_[f.idx()] = (v[0] + v[1] + v[2]) / 3.0;
+      const Vec3 nn = (v[1] - v[0]).cross(v[2] - v[0]);
+      n_[f.idx()] = nn.norm() > 0 ? Vec3(nn.normalized()) : Vec3::Zero();
+      i = 0;
+      for (auto heh : _t.fh_range(f)) {
+        auto g = _t.opposite_face_handle(heh);
+        nb_[f.idx()][i++] = g.is_valid() ? g.idx() : -1;
+      }
     }
   }
-  auto patch = [&](int f) { return std::size_t(f) < _face_patch.size() ? _face_patch[f] : 0; };
-  std::vector<int> seen(nf, -1), queue;
-  for (std::size_t f = 0; f < nf; ++f) {
-    if (n[f].isZero()) continue;
-    queue.assign(1, int(f));
-    seen[f] = int(f);
-    for (std::size_t q = 0; q < queue.size() && queue.size() < 4096; ++q)
-      for (int g : nb[queue[q]]) {
-        if (g < 0 || seen[g] == int(f) || patch(g) != patch(int(f))) continue;
-        seen[g] = int(f);
-        const double d = (c[g] - c[f]).norm();
-        if (d > 1.5 * _scale) continue;
-        queue.push_back(g);
-        if (d < 0.5 * _scale || n[g].isZero()) continue;
-        k[f] = std::max(k[f], std::acos(std::clamp(n[f].dot(n[g]), -1.0, 1.0)) / d);
-      }
+  double at(int _f) {
+    if (k_[_f] >= 0) return k_[_f];
+    double k = 0;
+    if (!n_[_f].isZero()) {
+      queue_.assign(1, _f);
+      seen_[_f] = _f;
+      for (std::size_t q = 0; q < queue_.size() && queue_.size() < 4096; ++q)
+        for (int g : nb_[queue_[q]]) {
+          if (g < 0 || seen_[g] == _f || patch(g) != patch(_f)) continue;
+          seen_[g] = _f;
+          const double d = (c_[g] - c_[_f]).norm();
+          if (d > 1.5 * scale_) continue;
+          queue_.push_back(g);
+          if (d < 0.5 * scale_ || n_[g].isZero()) continue;
+          k = std::max(k, std::acos(std::clamp(n_[_f].dot(n_[g]), -1.0, 1.0)) / d);
+        }
+    }
+    return k_[_f] = k;
   }
-  return k;
-}
+
+private:
+  int patch(int _f) const { return std::size_t(_f) < patch_.size() ? patch_[_f] : 0; }
+  const std::vector<int>& patch_;
+  double scale_;
+  std::vector<double> k_;
+  std::vector<Vec3> c_, n_;
+  std::vector<std::array<int, 3>> nb_;
+  std::vector<int> seen_, queue_;
+};
 
 }  // namespace detail
 
@@ -118,10 +130,7 @@ RefineStats refine_near_curvature(Mesh& _m, const ToolMesh& _tool, const std::ve
     for (auto v : ev) { hl[v.idx()] += l; ++deg[v.idx()]; }
   }
   if (!(hsum > 0)) return st;
-  const std::vector<double> kappa = detail::tool_face_curvature(_tool, _face_patch, hsum / double(_m.n_edges()));
-  double kmax = 0;
-  for (double k : kappa) kmax = std::max(kmax, k);
-  if (!(kmax > 0)) return st;
+  detail::ToolCurvature kappa(_tool, _face_patch, hsum / double(_m.n_edges()));
   // Nodes near the tool, and whether any lies near a face its cells are too coarse for. When
   // one does, the whole band round the tool is refined: the cut surface then crosses no
   // transition hexes where it turns from a curved face into a flat one (a fillet into its
@@ -138,8 +147,9 @@ RefineStats refine_near_curvature(Mesh& _m, const ToolMesh& _tool, const std::ve
     if (c.face < 0 || c.sq_dist > _o.band * _o.band * h * h) continue;
     marked[v] = 1;
     ++st.marked;
-    if (!(kappa[c.face] * h > 4.0 * _o.chord_tol)) continue;
-    const double r = 1.0 / (kappa[c.face] * h);
+    const double k = kappa.at(c.face);
+    if (!(k * h > 4.0 * _o.chord_tol)) continue;
+    const double r = 1.0 / (k * h);
     min_r = min_r == 0 ? r : std::min(min_r, r);
   }
   if (min_r == 0 && !_o.force) { st.marked = 0; return st; }
