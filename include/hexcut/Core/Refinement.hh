@@ -27,6 +27,7 @@
 #include <hexcut/Core/Types.hh>
 #include <algorithm>
 #include <array>
+#include <bitset>
 #include <map>
 #include <vector>
 
@@ -208,25 +209,43 @@ inline const std::vector<CubeRotation>& cube_rotations() {
   return r;
 }
 
+/// Per local face: the bit mask (over ref_edges) of its four edges.
+inline const std::array<unsigned, 6>& face_edge_masks() {
+  static const std::array<unsigned, 6> m = [] {
+    std::array<unsigned, 6> out{};
+    for (int f = 0; f < 6; ++f)
+      for (int e = 0; e < 12; ++e) {
+        const auto& F = ref_faces()[f];
+        const auto& E = ref_edges()[e];
+        if (std::count(F.begin(), F.end(), E[0]) && std::count(F.begin(), F.end(), E[1])) out[f] |= 1u << e;
+      }
+    return out;
+  }();
+  return m;
+}
+
+/// The bit mask of a hex's refined edges: both ends marked.
+inline unsigned refined_edges(const std::array<int, 8>& _h, const std::vector<unsigned char>& _marked) {
+  unsigned mask = 0;
+  for (int e = 0; e < 12; ++e)
+    if (_marked[_h[ref_edges()[e][0]]] && _marked[_h[ref_edges()[e][1]]]) mask |= 1u << e;
+  return mask;
+}
+
 /// Which template a hex needs from the marks on its corners, and where: kind 0 none, 1 edge
 /// (local edge id), 2 face (local face id), 3 all; -1 a configuration close_marks resolves.
 inline std::pair<int, int> refine_config(const std::array<int, 8>& _h, const std::vector<unsigned char>& _marked) {
-  int n = 0, last = -1;
-  unsigned mask = 0;
-  for (int e = 0; e < 12; ++e)
-    if (_marked[_h[ref_edges()[e][0]]] && _marked[_h[ref_edges()[e][1]]]) { ++n; last = e; mask |= 1u << e; }
+  const unsigned mask = refined_edges(_h, _marked);
+  const int n = std::bitset<12>(mask).count();
   if (n == 0) return {0, -1};
-  if (n == 1) return {1, last};
-  if (n == 12) return {3, -1};
-  for (int f = 0; f < 6; ++f) {
-    unsigned fm = 0;
-    for (int e = 0; e < 12; ++e) {
-      const auto& E = ref_edges()[e];
-      const auto& F = ref_faces()[f];
-      if (std::count(F.begin(), F.end(), E[0]) && std::count(F.begin(), F.end(), E[1])) fm |= 1u << e;
-    }
-    if (n == 4 && mask == fm) return {2, f};
+  if (n == 1) {
+    int e = 0;
+    while (!((mask >> e) & 1u)) ++e;
+    return {1, e};
   }
+  if (n == 12) return {3, -1};
+  for (int f = 0; f < 6; ++f)
+    if (mask == face_edge_masks()[f]) return {2, f};
   return {-1, -1};
 }
 
@@ -242,15 +261,10 @@ inline std::size_t close_marks(const std::vector<std::array<int, 8>>& _hexes, st
     for (const auto& h : _hexes) {
       if (detail::refine_config(h, _marked).first >= 0) continue;
       // the face holding every refined edge, if there is one
+      const unsigned mask = detail::refined_edges(h, _marked);
       int face = -1;
-      for (int f = 0; f < 6 && face < 0; ++f) {
-        const auto& F = detail::ref_faces()[f];
-        bool all = true;
-        for (const auto& E : detail::ref_edges())
-          if (_marked[h[E[0]]] && _marked[h[E[1]]] && !(std::count(F.begin(), F.end(), E[0]) && std::count(F.begin(), F.end(), E[1])))
-            all = false;
-        if (all) face = f;
-      }
+      for (int f = 0; f < 6 && face < 0; ++f)
+        if ((mask & ~detail::face_edge_masks()[f]) == 0) face = f;
       auto mark = [&](int v) { if (!_marked[v]) { _marked[v] = 1; ++added; changed = true; } };
       if (face >= 0) for (int c : detail::ref_faces()[face]) mark(h[c]);
       else for (int v : h) mark(v);

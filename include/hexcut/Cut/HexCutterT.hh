@@ -355,12 +355,9 @@ const CutReport& HexCutterT<Mesh, Traits>::cut(Mesh& _m, const ToolMesh& _tool) 
         std::snprintf(why, sizeof why, "the unrefined cut %s; cut again with %zu hexes refined",
                       first.valid ? "let features go" : "reached no valid mesh", report_.refined_hexes);
         report_.relaxed.insert(report_.relaxed.begin(), RelaxedEntity{"refine", "region", -1, Vec3::Zero(), why});
-        report_.seconds_total += first.seconds_total;
-      } else {
-        const double t = report_.seconds_total;
+      } else {  // (seconds_total is set below, over both attempts)
         _m = std::move(first_mesh);
         report_ = std::move(first);
-        report_.seconds_total += t;
         nages_ = std::move(first_nages);
         final_constraint_ = std::move(first_constraint);
       }

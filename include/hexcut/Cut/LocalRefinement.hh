@@ -213,7 +213,7 @@ RefineStats refine_near_curvature(Mesh& _m, const ToolMesh& _tool, const std::ve
   std::vector<unsigned char> split(hexes.size(), 0);
   for (std::size_t k = 0; k < R.hexes.size(); ++k) {
     const int p = R.parent[k];
-    if (R.parent_face[k] == std::array<signed char, 6>{0, 1, 2, 3, 4, 5} && R.hexes[k] == hexes[p]) continue;  // kept whole
+    if (R.hexes[k] == hexes[p]) continue;  // kept whole (no child equals its parent)
     split[p] = 1;
     typename Mesh::CellVertices cv;
     for (int i = 0; i < 8; ++i) cv[i] = VertexHandle(R.hexes[k][i]);
