@@ -64,6 +64,7 @@ struct CutOptions {
   /// 2 h thick always holds a full column of hexes, a thinner one at an angle may not (0: off).
   double thin_wall = 2.0;
   double active_distance = 2.5;     ///< input nodes farther than this (x h) from the tool keep their coordinates
+  PointMatchOptions point_matching; ///< candidate window round a NAGES point (PointMatching.hh)
   EdgeMatchOptions edge_matching;   ///< path search window, re-matching rounds (EdgeMatching.hh)
   RefineOptions refinement;         ///< 3-refinement where the tool curves tightly (LocalRefinement.hh)
   /// Add the provenance arrays (hexcut_origin_cell, hexcut_changed, hexcut_sj per hex;
@@ -577,7 +578,7 @@ const CutReport& HexCutterT<Mesh, Traits>::cut_in_frame(Mesh& _m, const ToolMesh
     return Vec3(n[0], n[1], n[2]);
   };
   timed("match_points", [&](StageReport& st) {
-    match_points(_m, bm, nages_, Q, del.remove, patch_normal, S);
+    match_points(_m, bm, nages_, Q, del.remove, patch_normal, S, opt_.point_matching);
     st.counts = {{"matched", double(S.points_matched)}, {"points", double(nages_.points.size())}};
   });
   timed("match_edges", [&](StageReport& st) {
@@ -639,7 +640,7 @@ const CutReport& HexCutterT<Mesh, Traits>::cut_in_frame(Mesh& _m, const ToolMesh
   const std::size_t nv_in = _m.n_vertices();
   const std::size_t nc_in = _m.n_cells_storage();
   PillowResult P = timed("pillow", [&](StageReport& st) {
-    // the angle between the curves leaving a NAGES point, from their tangents at that end
+    // the curves leaving a NAGES point, by their tangents at that end (narrow_junction())
     auto narrow = [&](int p) {
       std::vector<Vec3> dirs;
       for (const auto& e : nages_.edges) {
@@ -647,10 +648,7 @@ const CutReport& HexCutterT<Mesh, Traits>::cut_in_frame(Mesh& _m, const ToolMesh
         if (e.p0 == p) dirs.push_back(e.curve.tangent(0.0));
         if (e.p1 == p) dirs.push_back(-e.curve.tangent(e.curve.length()));
       }
-      for (std::size_t i = 0; i < dirs.size(); ++i)
-        for (std::size_t j = i + 1; j < dirs.size(); ++j)
-          if (dirs[i].dot(dirs[j]) > std::cos(40.0 * M_PI / 180.0)) return true;
-      return false;
+      return narrow_junction(dirs, opt_.smoothing.target_min);
     };
     // Auto: pillow where matching alone is not good enough (measured on the public cases:
     // block_corner 0.677 min without the layer, 0.576 with it; the curved cuts invert without)
@@ -772,7 +770,7 @@ const CutReport& HexCutterT<Mesh, Traits>::cut_in_frame(Mesh& _m, const ToolMesh
     const std::vector<Vec3> start_points = _m.points();
     const std::vector<NodeConstraint> start_constraint = P.constraint;
     auto smooth_with = [&](bool _untangle_first, std::size_t& _untangled) {
-      ConstrainedSmootherT<Mesh, Kernel, Kernel, Quality> sm(_m, bm, nages_, *tk, *bk, P.constraint, P.active);
+      ConstrainedSmootherT<Mesh, Kernel, Kernel, Quality> sm(_m, bm, nages_, *tk, *bk, P.constraint, P.active, opt_.smoothing);
       _untangled = _untangle_first ? sm.untangle(opt_.smoothing, opt_.smoothing.untangle_target, opt_.smoothing.untangle_sweeps) : 0;
       return sm.run(opt_.smoothing);
     };

@@ -36,8 +36,21 @@ Vec3 project_on_boundary(const BoundaryModelT<Mesh>& _bm, const BKernel& _bk, co
 }
 }  // namespace detail
 
+/// Whether two of the curves leaving one junction (unit tangents `_dirs`, pointing away from
+/// it) meet at a narrow angle: one whose sine is below `_target_sj`. The pillow hex spanning
+/// that angle has a scaled Jacobian of at most its sine there, so with the hex's inner node
+/// held on the boundary the smoother cannot reach `_target_sj` (SmoothingOptions::target_min).
+inline bool narrow_junction(const std::vector<Vec3>& _dirs, double _target_sj) {
+  const double t = std::min(1.0, std::max(0.0, _target_sj));
+  const double cos_limit = std::sqrt(1.0 - t * t);  // cos(asin t): the widest narrow angle
+  for (std::size_t i = 0; i < _dirs.size(); ++i)
+    for (std::size_t j = i + 1; j < _dirs.size(); ++j)
+      if (_dirs[i].dot(_dirs[j]) > cos_limit) return true;
+  return false;
+}
+
 /// `_narrow_junction(point)`: whether intersection lines meet at NAGES point `point` at a
-/// narrow angle.
+/// narrow angle (narrow_junction above).
 template <class Mesh, class BKernel, class Narrow>
 PillowResult pillow(Mesh& _m, const BoundaryModelT<Mesh>& _bm, const BKernel& _bk, const CutSurface& _Q,
                     const MatchState& _S, const std::vector<unsigned char>& _remove, PillowMode _mode, int _rings,

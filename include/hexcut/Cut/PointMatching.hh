@@ -13,6 +13,18 @@
 
 namespace hexcut {
 
+/// Knobs of point matching (x h, h the mean edge length of the mesh boundary).
+struct PointMatchOptions {
+  /// Candidates lie within this of the point: every corner of the boundary cell that holds it
+  /// (its farthest corner is a face diagonal, sqrt 2 h, away on a square cell), with a margin
+  /// for cells a little larger than h.
+  double window = 1.5;
+  /// No candidate in the window (a point in a coarse or stretched cell): the nearest suitable
+  /// node, if within two windows. Farther, the node is more than a cell from the point and
+  /// moving it there would fold the cells between; the point is left unmatched instead.
+  double fallback = 3.0;
+};
+
 namespace detail {
 template <class Mesh>
 double worst_sj_if_moved(Mesh& _m, VertexHandle _v, const Vec3& _to, const std::vector<unsigned char>& _remove) {
@@ -33,7 +45,8 @@ double worst_sj_if_moved(Mesh& _m, VertexHandle _v, const Vec3& _to, const std::
 /// `_patch_normal(p, patch)`: the tool's outward unit normal on `patch` nearest to p.
 template <class Mesh, class PatchNormal>
 void match_points(Mesh& _m, const BoundaryModelT<Mesh>& _bm, const Nages& _N, const CutSurface& _Q,
-                  const std::vector<unsigned char>& _remove, PatchNormal&& _patch_normal, MatchState& _S) {
+                  const std::vector<unsigned char>& _remove, PatchNormal&& _patch_normal, MatchState& _S,
+                  const PointMatchOptions& _o = {}) {
   auto t0 = std::chrono::steady_clock::now();
   const double h = _bm.h;
   _S.target.resize(_Q.nodes.size());
@@ -76,7 +89,7 @@ void match_points(Mesh& _m, const BoundaryModelT<Mesh>& _bm, const Nages& _N, co
       if (_S.assigned[i]) continue;
       if (bool(_Q.rim_node[i]) != on_boundary) continue;
       double d = (_m.point(_Q.nodes[i]) - np.p).norm();
-      if (d > 1.5 * h) continue;
+      if (d > _o.window * h) continue;
       if (np.mesh_curve >= 0) {
         const auto& c = _bm.vertex_constraint[_Q.nodes[i].idx()];
         if (!(c.kind == NodeConstraint::MeshCurve && c.id == np.mesh_curve)) continue;
@@ -91,7 +104,7 @@ void match_points(Mesh& _m, const BoundaryModelT<Mesh>& _bm, const Nages& _N, co
         double d = (_m.point(_Q.nodes[i]) - np.p).norm();
         if (d < best) { best = d; bi = int(i); }
       }
-      if (bi < 0 || best > 3 * h) continue;
+      if (bi < 0 || best > _o.fallback * h) continue;
       cands.push_back({bi, 0.0, best});
     }
     // Cost = distance + 2h (1 - alignment): the right crease or corner of Q first, then the

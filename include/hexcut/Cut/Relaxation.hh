@@ -123,7 +123,7 @@ public:
       const std::vector<Vec3> start_points = m_.points();
       const std::vector<NodeConstraint> start_constraint = c_;
       auto smooth = [&](bool _untangle) {
-        ConstrainedSmootherT<Mesh, ToolKernel, BKernel, Quality> sm(m_, bm_, N_, tk_, bk_, c_, local);
+        ConstrainedSmootherT<Mesh, ToolKernel, BKernel, Quality> sm(m_, bm_, N_, tk_, bk_, c_, local, so);
         if (_untangle) sm.untangle(so, _o.acceptable_sj, _o.untangle_sweeps);
         sm.run(so);
         return check_result(m_, tk_, _region, _o.acceptable_sj);

@@ -34,6 +34,14 @@ struct SmoothingOptions {
   /// Before the max-min moves: sweeps of untangle() on corner values below untangle_target.
   int untangle_sweeps = 30;
   double untangle_target = 0.2;
+  /// How far (x h) a node bound near a feature may leave it: a NearBoundary node its sharp
+  /// input curve, a loosened curve node its curve, a loosened point node its point. Within these
+  /// the feature still counts as matched: they are the tolerances of an exact cut (0.1 h for
+  /// surfaces and curves, 0.05 h for points) less a fifth, the margin for the chord between
+  /// two nodes.
+  double near_boundary_tol = 0.08;
+  double near_curve_tol = 0.08;
+  double near_point_tol = 0.04;
 };
 
 struct SmoothingResult {
@@ -47,15 +55,13 @@ template <class Mesh, class ToolKernel, class BKernel, class Quality = ScaledJac
 class ConstrainedSmootherT {
 public:
   ConstrainedSmootherT(Mesh& _m, const BoundaryModelT<Mesh>& _bm, const Nages& _N, const ToolKernel& _tk, const BKernel& _bk,
-                       std::vector<NodeConstraint>& _c, const std::vector<unsigned char>& _active)
-      : m_(_m), bm_(_bm), N_(_N), tk_(_tk), bk_(_bk), c_(_c), active_(_active) {}
+                       std::vector<NodeConstraint>& _c, const std::vector<unsigned char>& _active,
+                       const SmoothingOptions& _o = {})
+      : m_(_m), bm_(_bm), N_(_N), tk_(_tk), bk_(_bk), c_(_c), active_(_active),
+        near_boundary_tol(_o.near_boundary_tol), near_curve_tol(_o.near_curve_tol), near_point_tol(_o.near_point_tol) {}
 
-  double near_boundary_tol = 0.08;  ///< how far (x h) a NearBoundary node may leave the boundary
-  /// How far (x h) a loosened curve node may leave its curve, and a loosened point node its
-  /// point: within these a feature still counts as matched (the curve and point tolerances of
-  /// an exact cut, 0.1 h and 0.05 h, with a margin for the chord between two nodes).
-  double near_curve_tol = 0.08;
-  double near_point_tol = 0.04;
+  /// SmoothingOptions' tolerances, fixed at construction (project() is called without options).
+  const double near_boundary_tol, near_curve_tol, near_point_tol;
 
   /// Puts p on node v's entity (and updates the curve parameter hint in `_c`). On a patch the
   /// search starts from the node's current point (a few times cheaper than a cold query);
