@@ -86,6 +86,32 @@ inline Soup make_torus(double _R, double _r, int _nu, int _nv, const Vec3& _c = 
   return s;
 }
 
+/// The surface of revolution round the z axis through _c of a profile (r, z) that starts and
+/// ends on the axis (r = 0) and runs from the bottom pole to the top one; _n segments round.
+/// Outward when the profile's solid lies on its left going up (the usual r >= 0 half plane).
+inline Soup make_revolved(const std::vector<std::pair<double, double>>& _profile, int _n, const Vec3& _c = Vec3(0, 0, 0)) {
+  Soup s;
+  const int K = int(_profile.size());
+  s.v.push_back(_c + Vec3(0, 0, _profile.front().second));  // bottom pole
+  for (int k = 1; k + 1 < K; ++k)
+    for (int i = 0; i < _n; ++i) {
+      const double a = 2.0 * M_PI * i / _n, r = _profile[k].first;
+      s.v.push_back(_c + Vec3(r * std::cos(a), r * std::sin(a), _profile[k].second));
+    }
+  const int top = int(s.v.size());
+  s.v.push_back(_c + Vec3(0, 0, _profile.back().second));
+  auto id = [&](int k, int i) { return 1 + (k - 1) * _n + (i % _n); };
+  for (int i = 0; i < _n; ++i) {
+    s.f.push_back({0, id(1, i + 1), id(1, i)});
+    for (int k = 1; k + 2 < K; ++k) {
+      s.f.push_back({id(k, i), id(k, i + 1), id(k + 1, i + 1)});
+      s.f.push_back({id(k, i), id(k + 1, i + 1), id(k + 1, i)});
+    }
+    s.f.push_back({id(K - 2, i), id(K - 2, i + 1), top});
+  }
+  return s;
+}
+
 /// The prism over an outline in the plane z = 0 (counter-clockwise seen from +z), from
 /// z = 0 to z = _h, its caps fanned from the outline's centroid, or from _fan when the outline
 /// is star-shaped only from there.

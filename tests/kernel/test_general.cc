@@ -10,64 +10,18 @@
 #include <hexcut/hexcut.hh>
 
 #include "../tool_fixtures.hh"
+#include "cut_checks.hh"
 
 #include <cmath>
 
 using namespace hexcut;
 
-namespace {
-
-hexcut_test::Soup transformed(hexcut_test::Soup _s, const Eigen::Matrix3d& _R, const Vec3& _t) {
-  for (auto& p : _s.v) p = _R * p + _t;
-  return _s;
-}
-hexcut_test::Soup joined(hexcut_test::Soup _a, const hexcut_test::Soup& _b) {
-  const int n = int(_a.v.size());
-  _a.v.insert(_a.v.end(), _b.v.begin(), _b.v.end());
-  for (auto f : _b.f) _a.f.push_back({f[0] + n, f[1] + n, f[2] + n});
-  return _a;
-}
-Eigen::Matrix3d rot_z(double _deg) {
-  return Eigen::AngleAxisd(_deg * M_PI / 180.0, Vec3::UnitZ()).toRotationMatrix();
-}
-
-/// A count of one stage in the report (0 when the stage or the count is not there).
-std::size_t stage_count(const CutReport& _r, const std::string& _stage, const std::string& _key) {
-  for (const auto& st : _r.stages)
-    if (st.name == _stage)
-      for (const auto& [k, x] : st.counts)
-        if (k == _key) return std::size_t(x);
-  return 0;
-}
-
-/// The evaluator's verdict, recomputed independently of the report: no hex with scaled
-/// Jacobian <= 0, none with its centroid in the tool, a closed manifold boundary.
-struct Verdict {
-  std::size_t inverted = 0, inside = 0, open_edges = 0;
-  double min_sj = 1;
-};
-Verdict judge(const HexMesh& _m, const ToolMesh& _tool) {
-  CgalKernel tk(_tool);
-  Verdict v;
-  for (CellHandle c : _m.cells()) {
-    auto p = _m.cell_points(c);
-    double q = ScaledJacobian::evaluate(p);
-    v.min_sj = std::min(v.min_sj, q > 1e29 ? -1.0 : q);
-    v.inverted += !(q > 0) || q > 1e29;
-    Vec3 g = Vec3::Zero();
-    for (auto& x : p) g += x / 8.0;
-    v.inside += tk.inside(g);
-  }
-  for (EdgeHandle e : _m.edges()) {
-    if (!_m.is_boundary(e)) continue;
-    int nb = 0;
-    for (FaceHandle f : _m.edge_faces(e)) nb += _m.is_boundary(f);
-    v.open_edges += nb != 2;
-  }
-  return v;
-}
-
-}  // namespace
+using hexcut_test::transformed;
+using hexcut_test::joined;
+using hexcut_test::rot_z;
+using hexcut_test::stage_count;
+using hexcut_test::Verdict;
+using hexcut_test::judge;
 
 TEST_CASE("ResultCheck: finds inverted, flat, inside-the-tool hexes and a non-manifold boundary") {
   ToolMesh far_tool = hexcut_test::to_mesh(hexcut_test::make_cube(Vec3(5, 5, 5), Vec3(6, 6, 6)));
