@@ -1,6 +1,6 @@
 // hexcut INPUT TOOL [TOOL2 ...] [-t TOOL]... -o OUTPUT [options]   (hexcut --help lists them)
 //
-// Cuts an all-hex mesh (.vtk legacy or .msh) by closed triangulated tools (.stl .off .obj .ply),
+// Cuts an all-hex mesh (.vtk legacy, .vtu, .msh or .inp) by closed triangulated tools (.stl .off .obj .ply),
 // one after the other: the output is mesh minus tools, whose new boundary matches the tools'
 // corners, edges and faces.
 // Exit codes: 0 a valid mesh was written; 1 it was, but its least scaled Jacobian is below
@@ -40,9 +40,11 @@ const char* const help_text =
     "mesh minus the tools, its new boundary on the tools' corners, edges and faces.\n"
     "\n"
     "Files:\n"
-    "  INPUT, -o OUTPUT     hex mesh: .vtk (legacy, ASCII or binary), .msh (2.2 or 4.1) or\n"
-    "                       .inp (Abaqus/CalculiX C3D8 deck with *NSET, *ELSET, *SURFACE; the\n"
-    "                       output adds cut_surface, cut_face_K, cut_curve_K, pillow_layer)\n"
+    "  INPUT, -o OUTPUT     hex mesh: .vtk (legacy, ASCII or binary), .vtu (VTK XML, binary\n"
+    "                       appended, uncompressed; sets as hexcut_nset:/hexcut_elset:/\n"
+    "                       hexcut_sideset: arrays), .msh (2.2 or 4.1) or .inp (Abaqus/CalculiX\n"
+    "                       C3D8 deck with *NSET, *ELSET, *SURFACE); the output's sets add\n"
+    "                       cut_surface, cut_face_K, cut_curve_K, pillow_layer\n"
     "  TOOL, -t TOOL        closed, outward, not self-intersecting triangle surface:\n"
     "                       .stl (ASCII or binary), .off, .obj or .ply; repeatable\n"
     "  --report R.json      the cut report: stage times and counts, quality, what was relaxed\n"
@@ -185,8 +187,8 @@ void check_paths(const Args& _a) {
   }
   if (!_a.output.empty()) {
     const std::string ext = hexcut::detail::mesh_extension(_a.output);
-    if (ext != ".vtk" && ext != ".msh" && ext != ".inp")
-      refuse("-o '" + _a.output + "': unknown output format '" + ext + "' (expected .vtk, .msh or .inp)");
+    if (ext != ".vtk" && ext != ".vtu" && ext != ".msh" && ext != ".inp")
+      refuse("-o '" + _a.output + "': unknown output format '" + ext + "' (expected .vtk, .vtu, .msh or .inp)");
     if (_a.binary && ext != ".vtk") refuse("--binary applies to .vtk output only");
   }
   if (!_a.nages.empty()) {

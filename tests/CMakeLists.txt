@@ -71,6 +71,10 @@ if(HEXCUT_BUILD_EXAMPLES)
     COMMAND ${HEXCUT_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/inp_cli.sh
       $<TARGET_FILE:hexcut-cli> ${PROJECT_SOURCE_DIR}/examples/data)
   set_tests_properties(hexcut_cli_inp PROPERTIES TIMEOUT 300 LABELS cli)
+  add_test(NAME hexcut_cli_vtu
+    COMMAND ${HEXCUT_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/vtu_cli.sh
+      $<TARGET_FILE:hexcut-cli> ${PROJECT_SOURCE_DIR}/examples/data)
+  set_tests_properties(hexcut_cli_vtu PROPERTIES TIMEOUT 300 LABELS cli)
   add_test(NAME hexcut_cli_fuzz_regression
     COMMAND ${HEXCUT_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/fuzz_regression_cli.sh $<TARGET_FILE:hexcut-cli>
       ${PROJECT_SOURCE_DIR}/examples/data ${CMAKE_CURRENT_SOURCE_DIR}/fuzz)

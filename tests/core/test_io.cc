@@ -1004,3 +1004,122 @@ TEST_CASE("io: INP sets of sets cannot grow without bound") {
   CHECK(inp_error("self.inp", std::string(unit_cube_nodes) + "*ELEMENT, TYPE=C3D8\n1, 1, 2, 3, 4, 5, 6, 7, 8\n*ELSET, ELSET=A\n1\nA\n")
             .find("set 'A' lists itself") != std::string::npos);
 }
+
+namespace {
+std::string b64(const std::string& _raw) {
+  static const char* k = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string o;
+  std::size_t i = 0;
+  for (; i + 2 < _raw.size(); i += 3) {
+    const unsigned v = (unsigned char)_raw[i] << 16 | (unsigned char)_raw[i + 1] << 8 | (unsigned char)_raw[i + 2];
+    for (int s = 18; s >= 0; s -= 6) o += k[(v >> s) & 63];
+  }
+  if (i < _raw.size()) {
+    unsigned v = (unsigned char)_raw[i] << 16;
+    if (i + 1 < _raw.size()) v |= (unsigned char)_raw[i + 1] << 8;
+    o += k[(v >> 18) & 63];
+    o += k[(v >> 12) & 63];
+    o += i + 1 < _raw.size() ? k[(v >> 6) & 63] : '=';
+    o += '=';
+  }
+  return o;
+}
+template <class T>
+std::string le_bytes(std::initializer_list<T> _v) {
+  std::string s;
+  for (T x : _v) hexcut::detail::append_le<T>(s, x);
+  return s;
+}
+/// A unit cube as VTU: points as `_points` (an inline DataArray body and its attributes), the
+/// cells inline ascii with the given types.
+std::string vtu_cube(const std::string& _points_attrs, const std::string& _points_body, const std::string& _types = "12",
+                     const std::string& _file_attrs = "") {
+  return "<?xml version=\"1.0\"?>\n<!-- by hand -->\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\"" +
+         _file_attrs + ">\n<UnstructuredGrid><Piece NumberOfPoints=\"8\" NumberOfCells=\"1\">\n<Points><DataArray " +
+         _points_attrs + ">" + _points_body +
+         "</DataArray></Points>\n<Cells><DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">0 1 2 3 4 5 6 7</DataArray>\n"
+         "<DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">8</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">" +
+         _types + "</DataArray></Cells>\n<CellData><DataArray type=\"Float64\" Name=\"a &amp; b\" format=\"ascii\">2.5</DataArray></CellData>\n"
+         "</Piece></UnstructuredGrid></VTKFile>\n";
+}
+const char* k_cube_xyz = "0 0 0 1 0 0 1 1 0 0 1 0 0 0 1 1 0 1 1 1 1 0 1 1";
+}  // namespace
+
+TEST_CASE("io: VTU round trip is bit-exact, with data arrays and every kind of set") {
+  MeshData m = make_grid(3, 2, 2);
+  m.node_sets = {{"fixed", {0, 1, 2, 5}}, {"load nodes", {7}}};
+  m.element_sets = {{"core", {0, 3, 4}}};
+  m.side_sets = {{"bottom", {{0, 0}, {1, 0}, {2, 0}}}, {"wall <&>", {{5, 3}, {5, 4}, {11, 4}}}};
+  const std::string p = io_path("rt.vtu");
+  hexcut::write_mesh(p, m);
+  const MeshData r = hexcut::read_mesh(p);
+  CHECK(same_bits(r.points, m.points));
+  CHECK(r.hexes == m.hexes);
+  check_same_arrays(m.point_data, r.point_data);
+  check_same_arrays(m.cell_data, r.cell_data);
+  REQUIRE(r.node_sets.size() == 2);
+  CHECK(r.node_sets[0].name == "fixed");
+  CHECK(r.node_sets[0].nodes == m.node_sets[0].nodes);
+  CHECK(r.node_sets[1].name == "load nodes");
+  CHECK(r.node_sets[1].nodes == m.node_sets[1].nodes);
+  REQUIRE(r.element_sets.size() == 1);
+  CHECK(r.element_sets[0].cells == m.element_sets[0].cells);
+  REQUIRE(r.side_sets.size() == 2);
+  CHECK(r.side_sets[0].sides == m.side_sets[0].sides);
+  CHECK(r.side_sets[1].name == "wall <&>");
+  CHECK(r.side_sets[1].sides == m.side_sets[1].sides);  // two faces of cell 5 in one mask
+  const std::string text = slurp(p);
+  CHECK(text.find("<AppendedData encoding=\"raw\">") != std::string::npos);
+  CHECK(text.find("Name=\"hexcut_sideset:wall &lt;&amp;&gt;\"") != std::string::npos);
+}
+
+TEST_CASE("io: VTU written by hand: ascii, inline base64 with a UInt32 header, comments, entities") {
+  MeshData a = hexcut::read_vtu_data("ascii.vtu", vtu_cube("type=\"Float32\" NumberOfComponents=\"3\" format=\"ascii\"", k_cube_xyz));
+  REQUIRE(a.points.size() == 8);
+  CHECK(a.points[6] == Vec3(1, 1, 1));
+  CHECK(a.hexes.size() == 1);
+  REQUIRE(a.cell_data.size() == 1);
+  CHECK(a.cell_data[0].name == "a & b");
+  CHECK(a.cell_data[0].values == std::vector<double>{2.5});
+  // meshio's inline binary: the size header and the data base64-encoded one after the other
+  const std::string xyz = le_bytes<double>({0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 1, 1, 1, 0, 1, 1});
+  const std::string body = b64(le_bytes<std::uint32_t>({std::uint32_t(xyz.size())})) + b64(xyz);
+  MeshData b = hexcut::read_vtu_data("b64.vtu", vtu_cube("type=\"Float64\" NumberOfComponents=\"3\" format=\"binary\"", body));
+  CHECK(b.points == a.points);
+}
+
+TEST_CASE("io: bad VTU files fail with the byte and the reason") {
+  auto err = [](const std::string& _content) {
+    try {
+      (void)hexcut::read_vtu_data("bad.vtu", _content);
+    } catch (const IoError& e) {
+      CHECK(e.where().rfind("byte ", 0) == 0);
+      return e.reason();
+    }
+    return std::string("accepted");
+  };
+  const std::string pts = "type=\"Float32\" NumberOfComponents=\"3\" format=\"ascii\"";
+  CHECK(err(vtu_cube(pts, k_cube_xyz, "10")).find("1 cell of VTK type 10 (tetra); hexcut needs hexahedra") != std::string::npos);
+  CHECK(err(vtu_cube(pts, "0 0 0 1")).find("values, expected 24") != std::string::npos);
+  CHECK(err(vtu_cube(pts, "0 0 0 1 0 0 1 1 0 0 1 0 0 0 1 1 0 1 1 1 1 0 1 nan")).find("non-finite") != std::string::npos);
+  CHECK(err(vtu_cube(pts, k_cube_xyz, "12", " compressor=\"vtkZLibDataCompressor\"")).find("compressed VTU") != std::string::npos);
+  CHECK(err("<VTKFile type=\"PolyData\">").find("UnstructuredGrid") != std::string::npos);
+  CHECK(err("garbage").find("not a VTK XML file") != std::string::npos);
+  std::string idx = vtu_cube(pts, k_cube_xyz);
+  idx.replace(idx.find("0 1 2 3 4 5 6 7"), 15, "0 1 2 3 4 5 6 9");
+  CHECK(err(idx).find("point index 9 out of range") != std::string::npos);
+  std::string huge = vtu_cube(pts, k_cube_xyz);
+  huge.replace(huge.find("NumberOfPoints=\"8\""), 18, "NumberOfPoints=\"99999999999\"");
+  CHECK(err(huge).find("more than the file can hold") != std::string::npos);
+  // a written file cut anywhere: an IoError, never a crash or a read past the end
+  MeshData m = make_grid(3, 3, 3);
+  m.node_sets = {{"n", {1, 2}}};
+  const std::string p = io_path("full.vtu");
+  hexcut::write_vtu(p, m);
+  const std::string full = slurp(p);
+  for (int k = 1; k < 40; ++k) {
+    const std::size_t cut = full.size() * std::size_t(k) / 40;
+    CAPTURE(cut);
+    CHECK(err(full.substr(0, cut)) != "accepted");
+  }
+}

@@ -148,7 +148,11 @@ inline MeshData read_inp_data(const std::string& _path, const std::string& buf) 
       }
       case Block::Element: {
         size_t k = 0;
-        if (pending.empty()) { pending_id = to_id(f.at(0)); k = 1; }
+        if (pending.empty()) {
+          if (f.empty()) fail("an element line is 'id, node, node, ...'");
+          pending_id = to_id(f[0]);
+          k = 1;
+        }
         for (; k < f.size(); ++k) pending.push_back(to_id(f[k]));
         if (pending.size() > 8) fail("element " + std::to_string(pending_id) + " has more than 8 nodes");
         if (pending.size() < 8) break;  // continues on the next line
