@@ -4,7 +4,9 @@
 # Named volume groups survive a cut through MSH: a 12 x 12 x 6 plate in MSH 2.2 with two
 # physical volumes ("steel" x < 0.5, "rubber" x > 0.5, $PhysicalNames) is cut by the demo
 # cylinder into out.msh, which must carry both names with their tags, and every hex keeps the
-# group of its side of x = 0.5. When gmsh's Python API is there, gmsh reads the names back.
+# group of its side of x = 0.5. When gmsh's Python API is there, gmsh reads the names back. The
+# named surface group ("fixed_bottom", the 144 bottom quads) becomes a side set: cut into INP
+# and VTU, both hold it as the same bottom faces (S1) of the surviving hexes, fewer than 144.
 set -uo pipefail
 cut=${1:?usage: msh_groups_cli.sh HEXCUT DATA_DIR}
 data=$(cd "${2:?usage: msh_groups_cli.sh HEXCUT DATA_DIR}" && pwd)
@@ -73,4 +75,17 @@ import gmsh; gmsh.initialize(); gmsh.option.setNumber('General.Terminal', 0); gm
 print(sorted((d, t, gmsh.model.getPhysicalName(d, t)) for d, t in gmsh.model.getPhysicalGroups())); gmsh.finalize()")
   [[ "$got" == "[(3, 1, 'steel'), (3, 2, 'rubber')]" ]] && ok "gmsh reads the names" || bad "gmsh reads the names" "$got"
 else echo "skip gmsh reads the names (no gmsh Python API)"; fi
+for f in inp vtu; do
+  err=$("$cut" in.msh "$data/cylinder.stl" -o out.$f -q 2>&1); rc=$?
+  [[ $rc -eq 0 && -s out.$f ]] && ok "cut writes out.$f" || bad "cut writes out.$f" "rc $rc: $err"
+done
+n_inp=$(sed -n '/^\*SURFACE, NAME=fixed_bottom, TYPE=ELEMENT$/,/^\*/p' out.inp | grep -c ', S1$')
+n_other=$(sed -n '/^\*SURFACE, NAME=fixed_bottom, TYPE=ELEMENT$/,/^\*/p' out.inp | grep -c ', S[2-6]$')
+[[ $n_inp -gt 100 && $n_inp -lt 144 && $n_other -eq 0 ]] && ok "fixed_bottom in the deck: $n_inp bottom sides (S1)" || bad "fixed_bottom in the deck" "$n_inp S1, $n_other other"
+if /usr/bin/python3 -c "import meshio" 2>/dev/null; then
+  n_vtu=$(/usr/bin/python3 -c "
+import meshio; m = meshio.read('out.vtu'); a = m.cell_data_dict['hexcut_sideset:fixed_bottom']['hexahedron']
+print(sum(1 for x in a if int(x) == 1), sum(1 for x in a if int(x) not in (0, 1)))")
+  [[ "$n_vtu" == "$n_inp 0" ]] && ok "fixed_bottom in the VTU (meshio): the same $n_inp bottom sides" || bad "fixed_bottom in the VTU" "$n_vtu vs $n_inp"
+else echo "skip meshio (python3-meshio not installed)"; fi
 exit $fail

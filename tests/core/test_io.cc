@@ -1123,3 +1123,34 @@ TEST_CASE("io: bad VTU files fail with the byte and the reason") {
     CHECK(err(full.substr(0, cut)) != "accepted");
   }
 }
+
+TEST_CASE("io: MSH quadrangles of a physical surface become a side set named by $PhysicalNames") {
+  // two hexes side by side; the bottom quads of both in physical surface 4 "fixed bottom",
+  // the shared face in surface 5 (unnamed), written with the nodes in another order
+  const std::string nodes = "$Nodes\n12\n1 0 0 0\n2 1 0 0\n3 1 1 0\n4 0 1 0\n5 0 0 1\n6 1 0 1\n7 1 1 1\n8 0 1 1\n"
+                            "9 2 0 0\n10 2 1 0\n11 2 0 1\n12 2 1 1\n$EndNodes\n";
+  const std::string v22 = "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$PhysicalNames\n1\n2 4 \"fixed bottom\"\n$EndPhysicalNames\n" + nodes +
+                          "$Elements\n5\n1 5 2 1 1 1 2 3 4 5 6 7 8\n2 5 2 1 1 2 9 10 3 6 11 12 7\n"
+                          "3 3 2 4 2 1 4 3 2\n4 3 2 4 2 2 3 10 9\n5 3 2 5 3 2 6 7 3\n$EndElements\n";
+  MeshData m = hexcut::read_msh_data("sides.msh", v22);
+  REQUIRE(m.side_sets.size() == 2);
+  CHECK(m.side_sets[0].name == "fixed bottom");
+  CHECK(m.side_sets[0].sides == std::vector<std::array<int, 2>>{{0, 0}, {1, 0}});
+  CHECK(m.side_sets[1].name == "surface_5");
+  CHECK(m.side_sets[1].sides == std::vector<std::array<int, 2>>{{0, 3}});  // the first hex's face 1562
+  // the same in 4.1: the surfaces' physical tags are on their entities
+  const std::string v41 = "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$PhysicalNames\n1\n2 4 \"fixed bottom\"\n$EndPhysicalNames\n"
+                          "$Entities\n0 0 1 1\n7 0 0 0 2 1 0 1 4 0\n1 0 0 0 2 1 1 1 1 0\n$EndEntities\n"
+                          "$Nodes\n1 12 1 12\n3 1 0 12\n1\n2\n3\n4\n5\n6\n7\n8\n9\n10\n11\n12\n"
+                          "0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n2 0 0\n2 1 0\n2 0 1\n2 1 1\n$EndNodes\n"
+                          "$Elements\n2 4 1 4\n2 7 3 2\n3 1 4 3 2\n4 3 10 9 2\n3 1 5 2\n1 1 2 3 4 5 6 7 8\n2 2 9 10 3 6 11 12 7\n$EndElements\n";
+  MeshData m4 = hexcut::read_msh_data("sides41.msh", v41);
+  REQUIRE(m4.side_sets.size() == 1);
+  CHECK(m4.side_sets[0].name == "fixed bottom");
+  CHECK(m4.side_sets[0].sides == std::vector<std::array<int, 2>>{{0, 0}, {1, 0}});
+  // a quadrangle of a physical surface that is no hex face: refused with its place
+  std::string bad = v22;
+  bad.replace(bad.find("3 3 2 4 2 1 4 3 2"), 17, "3 3 2 4 2 1 4 9 2");
+  check_io_error([&] { put("bad_sides.msh", bad), (void)hexcut::read_msh(io_path("bad_sides.msh")); }, io_path("bad_sides.msh"),
+                 "line ", "quadrangle 3 of physical surface 4 is not a face of any hexahedron");
+}

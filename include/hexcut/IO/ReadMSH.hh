@@ -9,7 +9,9 @@
 /// Points are ordered by node tag, cells by element tag. Cell data "gmsh:physical" and
 /// "gmsh:geometrical" hold the physical and elementary (entity) tags; $NodeData/$ElementData
 /// become point/cell data (integral if every value is an integer: MSH stores no type);
-/// $PhysicalNames become MeshData::group_names.
+/// $PhysicalNames become MeshData::group_names. Quadrangles (type 3) of a physical surface that
+/// lie on hex faces become a side set per physical tag, named by $PhysicalNames (else
+/// "surface_TAG"); a quadrangle of a physical surface that is no hex's face is an error.
 #include <hexcut/IO/IOCommon.hh>
 #include <hexcut/IO/MeshData.hh>
 
@@ -124,9 +126,11 @@ private:
   std::vector<Vec3> node_xyz_;
   std::vector<size_t> node_loc_;
   std::vector<Hex> hexes_;
+  std::vector<Hex> quads_;                             // quadrangles of physical surfaces
   std::map<long long, std::pair<size_t, size_t>> bad_;
   std::vector<GroupName> names_;  // type -> (count, location of the first)
   std::unordered_map<int, int> volume_phys_;           // v4 volume entity -> first physical tag
+  std::unordered_map<int, int> surface_phys_;          // v4 surface entity -> first physical tag
   bool any_phys_ = false, any_geo_ = false;
   std::vector<RawData> data_;
 
@@ -325,6 +329,7 @@ private:
           volume_phys_[int(tag)] = first;
           if (nphys > 0) any_phys_ = true;
         }
+        if (d == 2 && nphys > 0) surface_phys_[int(tag)] = first;
       }
     }
     (void)_at;
@@ -342,6 +347,7 @@ private:
       if (k < 8) h.nodes[size_t(k)] = v;
     }
     if (_type == 5) hexes_.push_back(h);
+    else if (_type == 3 && _phys != 0) quads_.push_back(h);
     else if (et.dim != 0 && et.dim != 1 && et.dim != 2) note_bad(_type, _at, 1);
   }
   void note_bad(long long _type, const char* _at, size_t _n) {
@@ -437,8 +443,9 @@ private:
         continue;
       }
       if (binary_) c_.need(n * 8 * size_t(1 + et.nodes), "$Elements data");
-      auto it = volume_phys_.find(int(etag));
-      int phys = dim == 3 && it != volume_phys_.end() ? it->second : 0;
+      const auto& phys_of = dim == 3 ? volume_phys_ : surface_phys_;
+      auto it = phys_of.find(int(etag));
+      int phys = (dim == 3 || dim == 2) && it != phys_of.end() ? it->second : 0;
       for (size_t i = 0; i < n; ++i) {
         const char* at = value_pos();
         long long tag = get_size("element tag");
@@ -502,6 +509,46 @@ private:
 
   std::string where_offset(size_t _off) const { return c_.where(c_.at(_off)); }
 
+  /// The quadrangles of physical surfaces as side sets: each must be a face of a hex (the first
+  /// one found, for a face between two hexes), in Abaqus's face order (MeshData.hh).
+  template <class NodeIndex>
+  void surface_groups(MeshData& _m, NodeIndex&& _node_index) {
+    if (quads_.empty()) return;
+    static const int face[6][4] = {{0, 1, 2, 3}, {4, 7, 6, 5}, {0, 4, 5, 1}, {1, 5, 6, 2}, {2, 6, 7, 3}, {3, 7, 4, 0}};
+    auto key = [](std::array<int, 4> _k) { std::sort(_k.begin(), _k.end()); return _k; };
+    std::map<std::array<int, 4>, std::array<int, 2>> side_of;
+    for (std::size_t c = 0; c < _m.hexes.size(); ++c)
+      for (int f = 0; f < 6; ++f) {
+        std::array<int, 4> k;
+        for (int i = 0; i < 4; ++i) k[size_t(i)] = _m.hexes[c][size_t(face[f][i])];
+        side_of.emplace(key(k), std::array<int, 2>{int(c), f});
+      }
+    std::map<int, SideSet> by_tag;
+    for (const Hex& q : quads_) {
+      std::array<int, 4> k;
+      for (int i = 0; i < 4; ++i) {
+        const long long idx = _node_index(q.nodes[size_t(i)]);
+        if (idx < 0)
+          throw IoError(c_.path(), where_offset(q.loc), "element " + std::to_string(q.tag) + " references node tag " +
+                                                           std::to_string(q.nodes[size_t(i)]) + ", which is not in $Nodes");
+        k[size_t(i)] = int(idx);
+      }
+      auto it = side_of.find(key(k));
+      if (it == side_of.end())
+        throw IoError(c_.path(), where_offset(q.loc), "quadrangle " + std::to_string(q.tag) + " of physical surface " +
+                                                         std::to_string(q.phys) + " is not a face of any hexahedron");
+      by_tag[q.phys].sides.push_back(it->second);
+    }
+    for (auto& [tag, set] : by_tag) {
+      set.name = "surface_" + std::to_string(tag);
+      for (const GroupName& g : names_)
+        if (g.dim == 2 && g.tag == tag) set.name = g.name;
+      std::sort(set.sides.begin(), set.sides.end());
+      set.sides.erase(std::unique(set.sides.begin(), set.sides.end()), set.sides.end());
+      _m.side_sets.push_back(std::move(set));
+    }
+  }
+
   MeshData finish() {
     const std::string& path = c_.path();
     if (!have_nodes_) fail(c_.pos(), "no $Nodes section");
@@ -559,6 +606,7 @@ private:
       geo.values.push_back(h.geo);
     }
     check_hexes(path, m, [&](size_t _c) { return where_offset(hexes_[_c].loc); });
+    surface_groups(m, node_index);
     if (any_phys_) m.cell_data.push_back(std::move(phys));
     if (any_geo_) m.cell_data.push_back(std::move(geo));
     m.group_names = std::move(names_);
