@@ -5,8 +5,10 @@
 # physical volumes ("steel" x < 0.5, "rubber" x > 0.5, $PhysicalNames) is cut by the demo
 # cylinder into out.msh, which must carry both names with their tags, and every hex keeps the
 # group of its side of x = 0.5. When gmsh's Python API is there, gmsh reads the names back. The
-# named surface group ("fixed_bottom", the 144 bottom quads) becomes a side set: cut into INP
-# and VTU, both hold it as the same bottom faces (S1) of the surviving hexes, fewer than 144.
+# named surface group ("fixed_bottom", the 144 bottom quads) becomes a side set: out.msh writes
+# it back as a physical surface (its tag kept) beside the cut's own (cut_surface, ...), and INP,
+# VTU and MSH (gmsh, meshio) all hold the same bottom faces (S1) of the surviving hexes, fewer
+# than 144.
 set -uo pipefail
 cut=${1:?usage: msh_groups_cli.sh HEXCUT DATA_DIR}
 data=$(cd "${2:?usage: msh_groups_cli.sh HEXCUT DATA_DIR}" && pwd)
@@ -43,7 +45,8 @@ err=$("$cut" in.msh "$data/cylinder.stl" -o out.msh -q 2>&1); rc=$?
 [[ $rc -eq 0 && -s out.msh ]] || { bad "cut writes out.msh" "rc $rc: $err"; exit 1; }
 ok "cut writes out.msh"
 names=$(sed -n '/^\$PhysicalNames/,/^\$EndPhysicalNames/p' out.msh | tr '\n' '|')
-[[ "$names" == '$PhysicalNames|2|3 1 "steel"|3 2 "rubber"|$EndPhysicalNames|' ]] && ok "volume group names kept" || bad "volume group names kept" "$names"
+[[ "$names" == *'|3 1 "steel"|3 2 "rubber"|'* ]] && ok "volume group names kept" || bad "volume group names kept" "$names"
+[[ "$names" == *'|2 3 "fixed_bottom"|'* && "$names" == *' "cut_surface"|'* ]] && ok "surface groups written: fixed_bottom (its tag kept), cut_surface" || bad "surface groups written" "$names"
 # every hex's group agrees with its side of the plate's middle (entity tags follow the groups)
 python3 - <<'PY' && ok "hexes keep their groups" || bad "hexes keep their groups" "see above"
 import sys
@@ -54,12 +57,15 @@ while t[i] != "$EndNodes":
     for k, tag in enumerate(tags): nodes[tag] = [float(x) for x in t[i + 1 + cnt + k].split()]
     i += 1 + 2 * cnt
 ents, i = {}, t.index("$Entities") + 1
-nv = int(t[i].split()[3])
-for line in t[i + 1:i + 1 + nv]:
+ns, nv = int(t[i].split()[2]), int(t[i].split()[3])
+for line in t[i + 1 + ns:i + 1 + ns + nv]:
     w = line.split(); ents[int(w[0])] = int(w[8]) if int(w[7]) else 0
 i, wrong, total = t.index("$Elements") + 2, 0, 0
 while t[i] != "$EndElements":
     blk = t[i].split(); ent, cnt = int(blk[1]), int(blk[3])
+    if blk[0] != "3":  # a block of side quadrangles
+        i += 1 + cnt
+        continue
     for line in t[i + 1:i + 1 + cnt]:
         v = [int(x) for x in line.split()[1:]]
         cx = sum(nodes[x][0] for x in v) / 8
@@ -72,8 +78,11 @@ PY
 if /usr/bin/python3 -c "import gmsh" 2>/dev/null; then
   got=$(/usr/bin/python3 -c "
 import gmsh; gmsh.initialize(); gmsh.option.setNumber('General.Terminal', 0); gmsh.open('out.msh')
-print(sorted((d, t, gmsh.model.getPhysicalName(d, t)) for d, t in gmsh.model.getPhysicalGroups())); gmsh.finalize()")
-  [[ "$got" == "[(3, 1, 'steel'), (3, 2, 'rubber')]" ]] && ok "gmsh reads the names" || bad "gmsh reads the names" "$got"
+g = {gmsh.model.getPhysicalName(d, t): (d, t) for d, t in gmsh.model.getPhysicalGroups()}
+n = sum(len(gmsh.model.mesh.getElements(2, e)[1][0]) for e in gmsh.model.getEntitiesForPhysicalGroup(*g['fixed_bottom']))
+print(g['steel'], g['rubber'], g['fixed_bottom'], g['cut_surface'][0], n); gmsh.finalize()")
+  [[ "$got" == "(3, 1) (3, 2) (2, 3) 2 "* ]] && ok "gmsh reads the names, volumes and surfaces" || bad "gmsh reads the names" "$got"
+  gmsh_bottom=${got##* }
 else echo "skip gmsh reads the names (no gmsh Python API)"; fi
 for f in inp vtu; do
   err=$("$cut" in.msh "$data/cylinder.stl" -o out.$f -q 2>&1); rc=$?
@@ -82,10 +91,17 @@ done
 n_inp=$(sed -n '/^\*SURFACE, NAME=fixed_bottom, TYPE=ELEMENT$/,/^\*/p' out.inp | grep -c ', S1$')
 n_other=$(sed -n '/^\*SURFACE, NAME=fixed_bottom, TYPE=ELEMENT$/,/^\*/p' out.inp | grep -c ', S[2-6]$')
 [[ $n_inp -gt 100 && $n_inp -lt 144 && $n_other -eq 0 ]] && ok "fixed_bottom in the deck: $n_inp bottom sides (S1)" || bad "fixed_bottom in the deck" "$n_inp S1, $n_other other"
+if [[ -n ${gmsh_bottom:-} ]]; then
+  [[ $gmsh_bottom == "$n_inp" ]] && ok "fixed_bottom in the MSH (gmsh): the same $n_inp quadrangles" || bad "fixed_bottom in the MSH (gmsh)" "$gmsh_bottom vs $n_inp"
+fi
 if /usr/bin/python3 -c "import meshio" 2>/dev/null; then
   n_vtu=$(/usr/bin/python3 -c "
 import meshio; m = meshio.read('out.vtu'); a = m.cell_data_dict['hexcut_sideset:fixed_bottom']['hexahedron']
 print(sum(1 for x in a if int(x) == 1), sum(1 for x in a if int(x) not in (0, 1)))")
   [[ "$n_vtu" == "$n_inp 0" ]] && ok "fixed_bottom in the VTU (meshio): the same $n_inp bottom sides" || bad "fixed_bottom in the VTU" "$n_vtu vs $n_inp"
+  n_msh=$(/usr/bin/python3 -c "
+import meshio; m = meshio.read('out.msh'); t = m.field_data['fixed_bottom'][0]
+print(sum(int((p == t).sum()) for p, c in zip(m.cell_data['gmsh:physical'], m.cells) if c.type == 'quad'))" | tail -1)
+  [[ "$n_msh" == "$n_inp" ]] && ok "fixed_bottom in the MSH (meshio): the same $n_inp quadrangles" || bad "fixed_bottom in the MSH (meshio)" "$n_msh vs $n_inp"
 else echo "skip meshio (python3-meshio not installed)"; fi
 exit $fail

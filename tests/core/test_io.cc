@@ -1154,3 +1154,28 @@ TEST_CASE("io: MSH quadrangles of a physical surface become a side set named by 
   check_io_error([&] { put("bad_sides.msh", bad), (void)hexcut::read_msh(io_path("bad_sides.msh")); }, io_path("bad_sides.msh"),
                  "line ", "quadrangle 3 of physical surface 4 is not a face of any hexahedron");
 }
+
+TEST_CASE("io: MSH side sets are written as named physical surfaces and read back") {
+  MeshData m = make_grid(3, 2, 2);
+  m.group_names = {{2, 9, "fixed"}};
+  m.side_sets = {{"fixed", {{0, 0}, {1, 0}, {2, 0}}}, {"wall", {{5, 3}, {11, 4}}}};
+  const std::string p = io_path("sides_rt.msh");
+  hexcut::write_msh(p, m);
+  const MeshData r = hexcut::read_msh(p);
+  CHECK(same_bits(r.points, m.points));
+  CHECK(r.hexes == m.hexes);
+  REQUIRE(r.side_sets.size() == 2);
+  CHECK(r.side_sets[0].name == "fixed");  // in physical-tag order: fixed 9, wall 10
+  const std::string text = slurp(p);
+  CHECK(text.find("2 9 \"fixed\"\n") != std::string::npos);   // the input's tag for its name
+  CHECK(text.find("2 10 \"wall\"\n") != std::string::npos);   // the next free one
+  for (const auto& s : r.side_sets) {
+    const auto& want = s.name == "fixed" ? m.side_sets[0].sides : m.side_sets[1].sides;
+    CHECK(s.sides == want);
+  }
+  // a side set naming a cell that is not there is refused, and nothing is written
+  MeshData bad = m;
+  bad.side_sets[1].sides.push_back({99, 0});
+  check_io_error([&] { hexcut::write_msh(io_path("bad_sides_w.msh"), bad); }, io_path("bad_sides_w.msh"), "side set 'wall'", "out of range");
+  CHECK(!fs::exists(io_path("bad_sides_w.msh")));
+}

@@ -315,6 +315,19 @@ inline void check_for_write(const std::string& _path, const MeshData& _m) {
   };
   check_arrays(_m.point_data, _m.points.size(), "point");
   check_arrays(_m.cell_data, _m.hexes.size(), "cell");
+  // sets name existing entities (the writers index with them)
+  const long long nc = static_cast<long long>(_m.hexes.size());
+  for (const auto& s : _m.node_sets)
+    for (int v : s.nodes)
+      if (v < 0 || v >= np) throw IoError(_path, "node set '" + s.name + "'", "node " + std::to_string(v) + " out of range, not written");
+  for (const auto& s : _m.element_sets)
+    for (int c : s.cells)
+      if (c < 0 || c >= nc) throw IoError(_path, "element set '" + s.name + "'", "cell " + std::to_string(c) + " out of range, not written");
+  for (const auto& s : _m.side_sets)
+    for (const auto& sd : s.sides)
+      if (sd[0] < 0 || sd[0] >= nc || sd[1] < 0 || sd[1] > 5)
+        throw IoError(_path, "side set '" + s.name + "'",
+                      "side (" + std::to_string(sd[0]) + ", " + std::to_string(sd[1]) + ") out of range, not written");
 }
 
 /// Shortest decimal form that reads back to the same double (std::to_chars round-trip guarantee).

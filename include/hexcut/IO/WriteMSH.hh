@@ -8,7 +8,10 @@
 /// consistent with "gmsh:physical", else one per "gmsh:physical" tag, else a single one. Node
 /// tags are the 1-based indices; element tags number the elements in file order (block by
 /// block), so a round trip through the file groups the cells by entity. Other data arrays become $NodeData/$ElementData.
-/// MeshData::group_names of the volume physical tags in use become $PhysicalNames.
+/// MeshData::group_names of the volume physical tags in use become $PhysicalNames. Each side
+/// set becomes a physical surface of its name: a discrete surface entity of quadrangles (gmsh
+/// type 3), which read_msh() turns back into the side set; a volume entity without a physical
+/// tag then gets the next free one (gmsh keeps only elements of physical groups).
 /// Coordinates are written in shortest round-trip form; the file appears only when complete.
 #include <hexcut/IO/IOCommon.hh>
 #include <hexcut/IO/MeshData.hh>
@@ -106,6 +109,40 @@ inline void write_msh(const std::string& _path, const MeshData& _m) {
     }
   }
 
+  // Side sets as physical surfaces: one discrete surface entity (tag k + 1) per set, holding a
+  // quadrangle per side; its physical tag is the input's dimension-2 tag of that name, else the
+  // next free one.
+  static const int side_nodes[6][4] = {{0, 1, 2, 3}, {4, 7, 6, 5}, {0, 4, 5, 1}, {1, 5, 6, 2}, {2, 6, 7, 3}, {3, 7, 4, 0}};
+  std::vector<int> surf_phys;
+  std::vector<GroupName> surf_names;
+  {
+    int next = 0;
+    for (const auto& g : _m.group_names)
+      if (g.dim == 2) next = std::max(next, g.tag);
+    for (const auto& ss : _m.side_sets) {
+      int tag = 0;
+      for (const auto& g : _m.group_names)
+        if (g.dim == 2 && g.name == ss.name) tag = g.tag;
+      if (tag == 0) tag = ++next;
+      surf_phys.push_back(tag);
+      surf_names.push_back({2, tag, ss.name});
+    }
+  }
+  std::size_t n_sides = 0;
+  for (const auto& ss : _m.side_sets) n_sides += ss.sides.size();
+  // With physical surfaces, every volume entity needs a physical tag too: gmsh saves only the
+  // elements of physical groups, and meshio cannot read a file whose volumes lack the tag
+  // its surfaces have. Untagged volumes get the next free volume tag.
+  if (!_m.side_sets.empty()) {
+    int free_tag = 0;
+    for (const auto& [e, p] : ent_phys) free_tag = std::max(free_tag, p);
+    for (const auto& g : _m.group_names)
+      if (g.dim == 3) free_tag = std::max(free_tag, g.tag);
+    ++free_tag;
+    for (auto& [e, p] : ent_phys)
+      if (p == 0) p = free_tag;
+  }
+
   AtomicFile f(_path);
   std::string& out = f.buf();
   out += "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n";
@@ -116,6 +153,7 @@ inline void write_msh(const std::string& _path, const MeshData& _m) {
     for (const auto& [tag, p] : ent_phys) used = used || (g.dim == 3 && p == g.tag && p != 0);
     if (used) names.push_back(&g);
   }
+  for (const auto& g : surf_names) names.push_back(&g);
   if (!names.empty()) {
     out += "$PhysicalNames\n";
     append_int(out, static_cast<long long>(names.size()));
@@ -124,15 +162,38 @@ inline void write_msh(const std::string& _path, const MeshData& _m) {
       std::string name = g->name;
       std::replace(name.begin(), name.end(), '"', '\'');
       std::replace(name.begin(), name.end(), '\n', ' ');
-      out += "3 ";
+      append_int(out, g->dim);
+      out += ' ';
       append_int(out, g->tag);
       out += " \"" + name + "\"\n";
     }
     out += "$EndPhysicalNames\n";
   }
-  out += "$Entities\n0 0 0 ";
+  out += "$Entities\n0 0 ";
+  append_int(out, static_cast<long long>(_m.side_sets.size()));
+  out += ' ';
   append_int(out, static_cast<long long>(ent_phys.size()));
   out += '\n';
+  for (std::size_t k = 0; k < _m.side_sets.size(); ++k) {
+    Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
+    bool first = true;
+    for (const auto& sd : _m.side_sets[k].sides)
+      for (int i = 0; i < 4; ++i) {
+        const Vec3& x = _m.points[size_t(_m.hexes[size_t(sd[0])][size_t(side_nodes[sd[1]][i])])];
+        lo = first ? x : Vec3(lo.cwiseMin(x));
+        hi = first ? x : Vec3(hi.cwiseMax(x));
+        first = false;
+      }
+    append_int(out, static_cast<long long>(k + 1));
+    for (const Vec3* b : {&lo, &hi})
+      for (int d = 0; d < 3; ++d) {
+        out += ' ';
+        append_real(out, (*b)[d]);
+      }
+    out += " 1 ";
+    append_int(out, surf_phys[k]);
+    out += " 0\n";
+  }
   for (const auto& [tag, p] : ent_phys) {
     append_int(out, tag);
     auto b = box.count(tag) ? box[tag] : std::make_pair(Vec3(Vec3::Zero()), Vec3(Vec3::Zero()));
@@ -181,11 +242,11 @@ inline void write_msh(const std::string& _path, const MeshData& _m) {
   out += "$EndNodes\n$Elements\n";
   std::map<int, std::vector<size_t>> blocks;
   for (size_t i = 0; i < nc; ++i) blocks[ent[i]].push_back(i);
-  append_int(out, static_cast<long long>(blocks.size()));
+  append_int(out, static_cast<long long>(blocks.size() + _m.side_sets.size()));
   out += ' ';
-  append_int(out, static_cast<long long>(nc));
-  out += nc ? " 1 " : " 0 ";
-  append_int(out, static_cast<long long>(nc));
+  append_int(out, static_cast<long long>(nc + n_sides));
+  out += nc + n_sides ? " 1 " : " 0 ";
+  append_int(out, static_cast<long long>(nc + n_sides));
   out += '\n';
   // Tags follow the file order (the k-th element written is tag k): readers that take elements
   // in file order and data by tag (meshio) then agree with those that go by tag (gmsh).
@@ -208,13 +269,32 @@ inline void write_msh(const std::string& _path, const MeshData& _m) {
       f.maybe_flush();
     }
   }
+  // the side quadrangles after the hexes, tags nc + 1 on
+  std::size_t tag = nc;
+  for (std::size_t k = 0; k < _m.side_sets.size(); ++k) {
+    out += "2 ";
+    append_int(out, static_cast<long long>(k + 1));
+    out += " 3 ";
+    append_int(out, static_cast<long long>(_m.side_sets[k].sides.size()));
+    out += '\n';
+    for (const auto& sd : _m.side_sets[k].sides) {
+      order.push_back(size_t(sd[0]));  // its $ElementData: those of its hex (meshio wants a value per element)
+      append_int(out, static_cast<long long>(++tag));
+      for (int i = 0; i < 4; ++i) {
+        out += ' ';
+        append_int(out, _m.hexes[size_t(sd[0])][size_t(side_nodes[sd[1]][i])] + 1);
+      }
+      out += '\n';
+      f.maybe_flush();
+    }
+  }
   out += "$EndElements\n";
   for (size_t k = 0; k < _m.point_data.size(); ++k)
     write_msh_data(f, _m.point_data[k], k, true, np);
   for (size_t k = 0; k < _m.cell_data.size(); ++k) {
     const DataArray* a = &_m.cell_data[k];
     if (a == phys || (a == geo && use_geo)) continue;  // carried by the entities
-    write_msh_data(f, *a, k, false, nc, &order);
+    write_msh_data(f, *a, k, false, nc + n_sides, &order);
   }
   f.commit();
 }
