@@ -16,12 +16,6 @@
 
 namespace hexcut {
 
-/// Local faces of a hex in Abaqus's C3D8 order S1..S6 (VTK node order), outward.
-inline const std::array<std::array<int, 4>, 6>& hex_side_nodes() {
-  static const std::array<std::array<int, 4>, 6> f = {{{0, 1, 2, 3}, {4, 7, 6, 5}, {0, 4, 5, 1}, {1, 5, 6, 2}, {2, 6, 7, 3}, {3, 7, 4, 0}}};
-  return f;
-}
-
 /// (cell, local face) of every boundary face: used by exactly one hex.
 inline std::vector<std::array<int, 2>> boundary_sides(const MeshData& _m) {
   std::map<std::array<int, 4>, std::pair<int, std::array<int, 2>>> seen;

@@ -41,6 +41,12 @@ struct SideSet {
   std::vector<std::array<int, 2>> sides;
 };
 
+/// Local faces of a hex in Abaqus's C3D8 order S1..S6 (VTK node order), outward.
+inline const std::array<std::array<int, 4>, 6>& hex_side_nodes() {
+  static const std::array<std::array<int, 4>, 6> f = {{{0, 1, 2, 3}, {4, 7, 6, 5}, {0, 4, 5, 1}, {1, 5, 6, 2}, {2, 6, 7, 3}, {3, 7, 4, 0}}};
+  return f;
+}
+
 /// Hex node order is VTK's VTK_HEXAHEDRON (type 12): nodes 0-3 the bottom quad counter-clockwise
 /// seen from above (from +w), 4-7 the top quad above them (node i+4 above node i).
 struct MeshData {

@@ -514,13 +514,13 @@ private:
   template <class NodeIndex>
   void surface_groups(MeshData& _m, NodeIndex&& _node_index) {
     if (quads_.empty()) return;
-    static const int face[6][4] = {{0, 1, 2, 3}, {4, 7, 6, 5}, {0, 4, 5, 1}, {1, 5, 6, 2}, {2, 6, 7, 3}, {3, 7, 4, 0}};
+    const auto& face = hex_side_nodes();
     auto key = [](std::array<int, 4> _k) { std::sort(_k.begin(), _k.end()); return _k; };
     std::map<std::array<int, 4>, std::array<int, 2>> side_of;
     for (std::size_t c = 0; c < _m.hexes.size(); ++c)
       for (int f = 0; f < 6; ++f) {
         std::array<int, 4> k;
-        for (int i = 0; i < 4; ++i) k[size_t(i)] = _m.hexes[c][size_t(face[f][i])];
+        for (int i = 0; i < 4; ++i) k[size_t(i)] = _m.hexes[c][size_t(face[size_t(f)][size_t(i)])];
         side_of.emplace(key(k), std::array<int, 2>{int(c), f});
       }
     std::map<int, SideSet> by_tag;

@@ -112,7 +112,7 @@ inline void write_msh(const std::string& _path, const MeshData& _m) {
   // Side sets as physical surfaces: one discrete surface entity (tag k + 1) per set, holding a
   // quadrangle per side; its physical tag is the input's dimension-2 tag of that name, else the
   // next free one.
-  static const int side_nodes[6][4] = {{0, 1, 2, 3}, {4, 7, 6, 5}, {0, 4, 5, 1}, {1, 5, 6, 2}, {2, 6, 7, 3}, {3, 7, 4, 0}};
+  const auto& side_nodes = hex_side_nodes();
   std::vector<int> surf_phys;
   std::vector<GroupName> surf_names;
   {
@@ -179,7 +179,7 @@ inline void write_msh(const std::string& _path, const MeshData& _m) {
     bool first = true;
     for (const auto& sd : _m.side_sets[k].sides)
       for (int i = 0; i < 4; ++i) {
-        const Vec3& x = _m.points[size_t(_m.hexes[size_t(sd[0])][size_t(side_nodes[sd[1]][i])])];
+        const Vec3& x = _m.points[size_t(_m.hexes[size_t(sd[0])][size_t(side_nodes[size_t(sd[1])][size_t(i)])])];
         lo = first ? x : Vec3(lo.cwiseMin(x));
         hi = first ? x : Vec3(hi.cwiseMax(x));
         first = false;
@@ -282,7 +282,7 @@ inline void write_msh(const std::string& _path, const MeshData& _m) {
       append_int(out, static_cast<long long>(++tag));
       for (int i = 0; i < 4; ++i) {
         out += ' ';
-        append_int(out, _m.hexes[size_t(sd[0])][size_t(side_nodes[sd[1]][i])] + 1);
+        append_int(out, _m.hexes[size_t(sd[0])][size_t(side_nodes[size_t(sd[1])][size_t(i)])] + 1);
       }
       out += '\n';
       f.maybe_flush();

@@ -102,27 +102,26 @@ inline void write_vtu(const std::string& _path, const MeshData& _m) {
   std::vector<VtuArray> pd, cd;
   for (const auto& a : _m.point_data) pd.push_back(vtu_array(a));
   for (const auto& a : _m.cell_data) cd.push_back(vtu_array(a));
-  for (const auto& s : _m.node_sets) {
+  // a set as a UInt8 array over _n entities, zero outside it
+  auto set_array = [](const std::string& _name, std::size_t _n) {
     VtuArray v;
-    v.name = vtu_nset_prefix() + s.name;
+    v.name = _name;
     v.type = VtuArray::UInt8;
-    v.own.assign(np, 0.0);
+    v.own.assign(_n, 0.0);
+    return v;
+  };
+  for (const auto& s : _m.node_sets) {
+    VtuArray v = set_array(vtu_nset_prefix() + s.name, np);
     for (int n : s.nodes) v.own[std::size_t(n)] = 1.0;
     pd.push_back(std::move(v));
   }
   for (const auto& s : _m.element_sets) {
-    VtuArray v;
-    v.name = vtu_elset_prefix() + s.name;
-    v.type = VtuArray::UInt8;
-    v.own.assign(nc, 0.0);
+    VtuArray v = set_array(vtu_elset_prefix() + s.name, nc);
     for (int c : s.cells) v.own[std::size_t(c)] = 1.0;
     cd.push_back(std::move(v));
   }
   for (const auto& s : _m.side_sets) {
-    VtuArray v;
-    v.name = vtu_sideset_prefix() + s.name;
-    v.type = VtuArray::UInt8;
-    v.own.assign(nc, 0.0);
+    VtuArray v = set_array(vtu_sideset_prefix() + s.name, nc);
     for (const auto& sd : s.sides) v.own[std::size_t(sd[0])] = double(int(v.own[std::size_t(sd[0])]) | (1 << sd[1]));
     cd.push_back(std::move(v));
   }
