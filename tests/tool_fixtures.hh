@@ -173,6 +173,19 @@ inline std::vector<Vec3> two_disc_outline(const Vec3& _ca, double _ra, const Vec
   return o;
 }
 
+/// A teardrop in the plane z = 0: the circle of radius _r round _c and the two lines tangent to
+/// it from the apex _c + (_d, 0, 0), counter-clockwise from the apex, _n points on the arc. Its
+/// sides join the arc smoothly, so only the apex is sharp, with the same side patch both ways.
+inline std::vector<Vec3> teardrop_outline(const Vec3& _c, double _r, double _d, int _n = 96) {
+  const double phi = std::acos(_r / _d);
+  std::vector<Vec3> o{_c + Vec3(_d, 0, 0)};
+  for (int i = 0; i <= _n; ++i) {
+    const double t = phi + (2 * M_PI - 2 * phi) * i / _n;
+    o.push_back(_c + _r * Vec3(std::cos(t), std::sin(t), 0));
+  }
+  return o;
+}
+
 /// A rectangle _a x _b centred on the origin with its corners rounded to radius _r (convex,
 /// counter-clockwise), _n points per quarter circle.
 inline std::vector<Vec3> rounded_rectangle_outline(double _a, double _b, double _r, int _n = 12) {

@@ -260,3 +260,38 @@ TEST_CASE("configurations: jittered, graded and mapped blocks take a tilted thro
     CHECK(off < 0.1 * hm);
   }
 }
+
+TEST_CASE("configurations: a teardrop hole, whose apex edge has the same tool patch on both sides") {
+  // plate 16 x 16 x 6 of [0,1]^2 x [0,0.4] (h = 1/16); a through hole shaped as a teardrop:
+  // a circle of radius 0.15 (2.4 h) and two lines tangent to it from an apex 0.33 away. The
+  // side wall is one smooth patch that meets itself at the apex edge, so where that edge
+  // leaves the plate the patch does not change along the rim loop; the loop must still be
+  // split there (each rim becomes a curve from the apex point back to itself), or its path
+  // would have to run through the apex node, which the point matching took.
+  const double h = 1.0 / 16;
+  const Vec3 c(0.42, 0.497, -0.1);
+  const auto outline = hexcut_test::teardrop_outline(c, 0.15, 0.33);
+  auto prism = hexcut_test::make_outline_prism(outline, 0.6);
+  for (auto& p : prism.v) p.z() -= 0.1;
+  const auto tool = hexcut_test::to_mesh(prism);
+  Cut r = cut(make_grid(16, 16, 6, Vec3(0, 0, 0), Vec3(1, 1, 0.4)), tool);
+  check_valid(r, 0.2);
+  CHECK(hexcut_test::stage_count(r.report, "match_edges", "failed") == 0);
+  CHECK(hexcut_test::stage_count(r.report, "match_edges", "matched") == 3);  // two rims, the apex edge
+  std::vector<Vec3> rims;
+  for (double z : {0.0, 0.4}) {
+    std::vector<Vec3> loop = outline;
+    loop.push_back(outline.front());
+    for (std::size_t i = 0; i + 1 < loop.size(); ++i) {
+      auto s = segment(Vec3(loop[i].x(), loop[i].y(), z), Vec3(loop[i + 1].x(), loop[i + 1].y(), z), h);
+      rims.insert(rims.end(), s.begin(), s.end());
+    }
+  }
+  const Vec3 apex(c.x() + 0.33, c.y(), 0);
+  const double rim_off = off_boundary_edges(r.mesh, rims);
+  const double apex_off = off_boundary_edges(r.mesh, segment(apex, apex + Vec3(0, 0, 0.4), h));
+  MESSAGE("teardrop: " << r.report.n_hex_out << " hexes, SJ min " << r.verdict.min_sj << ", relaxed " << r.report.relaxed.size()
+                       << "; rims off by " << rim_off / h << " h, apex edge by " << apex_off / h << " h");
+  CHECK(rim_off < 0.1 * h);
+  CHECK(apex_off < 0.1 * h);
+}

@@ -150,9 +150,23 @@ void match_edges_in_order(const Mesh& _m, const BoundaryModelT<Mesh>& _bm, const
         int a = E.p0 >= 0 ? _S.point_node[E.p0] : -1, b = E.p1 >= 0 ? _S.point_node[E.p1] : -1;
         if (a < 0) a = detail::nearest_node(_m, _Q, _S, C.front(), ok);
         if (b < 0) b = detail::nearest_node(_m, _Q, _S, C.back(), ok);
-        if (a < 0 || b < 0 || a == b) { _failed.push_back(ei); continue; }
+        if (a < 0 || b < 0) { _failed.push_back(ei); continue; }
         anc = {a, b};
         s = {0.0, L};
+        if (a == b) {
+          // a loop through one junction: three legs, like a closed curve anchored at the point
+          _S.assigned[a] = 1;
+          const int m1 = anchor(C.at(L / 3.0));
+          if (m1 >= 0) _S.assigned[m1] = 1;
+          const int m2 = anchor(C.at(2.0 * L / 3.0));
+          _S.assigned[a] = 0;
+          if (m1 >= 0) _S.assigned[m1] = 0;
+          if (m1 < 0 || m2 < 0 || m1 == m2) { _failed.push_back(ei); continue; }
+          const double s1 = C.project(G.pos[m1]).s, s2 = C.project(G.pos[m2]).s;
+          if (!(0 < s1 && s1 < s2 && s2 < L)) { _failed.push_back(ei); continue; }
+          anc = {a, m1, m2, a};
+          s = {0.0, s1, s2, L};
+        }
       } else {
         bool good = true;
         for (int k = 0; k < 3; ++k) {

@@ -205,6 +205,56 @@ inline void merge_near_points(Nages& _N, double _dist) {
   _N.points.swap(kept);
   _N.edges.swap(edges);
 }
+
+/// Every place where a tool edge (ge) meets the mesh boundary is a junction of the intersection
+/// line through it, even where the tool patch does not change there: a sharp edge inside one
+/// patch (a concave corner where the patch wraps round to meet itself) leaves both sides with
+/// one label. Unsplit, the line would have to pass through the node matched to the ge's end,
+/// which is taken, and would be left without a path. Lines passing within `_dist` of a ge end
+/// are cut there, a closed one opening into a curve from the point back to itself.
+inline void split_lines_at_edge_ends(Nages& _N, double _dist) {
+  std::vector<int> ends;
+  for (const auto& e : _N.edges)
+    if (e.kind == NagesKind::ge)
+      for (int p : {e.p0, e.p1})
+        if (p >= 0 && _N.points[p].kind == NagesKind::ip) ends.push_back(p);
+  std::sort(ends.begin(), ends.end());
+  ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
+  if (ends.empty()) return;
+  std::vector<NagesEdge> out;
+  for (auto& e : _N.edges) {
+    if (e.kind != NagesKind::il) { out.push_back(std::move(e)); continue; }
+    const double L = e.curve.length();
+    std::vector<std::pair<double, int>> cuts;  // arc length, point
+    for (int p : ends) {
+      if (p == e.p0 || p == e.p1) continue;
+      auto pr = e.curve.project(_N.points[p].p);
+      if (pr.dist > _dist) continue;
+      if (!e.curve.closed() && (pr.s <= _dist || pr.s >= L - _dist)) continue;  // at an end already
+      cuts.emplace_back(pr.s, p);
+    }
+    if (cuts.empty()) { out.push_back(std::move(e)); continue; }
+    std::sort(cuts.begin(), cuts.end());
+    std::vector<std::pair<double, int>> stops;
+    if (e.curve.closed()) {
+      stops = cuts;
+      stops.emplace_back(cuts.front().first + L, cuts.front().second);
+    } else {
+      stops.emplace_back(0.0, e.p0);
+      stops.insert(stops.end(), cuts.begin(), cuts.end());
+      stops.emplace_back(L, e.p1);
+    }
+    for (std::size_t k = 0; k + 1 < stops.size(); ++k) {
+      if (stops[k + 1].first - stops[k].first <= _dist) continue;  // two ends at one place
+      NagesEdge piece = e;
+      piece.curve = e.curve.sub(stops[k].first, stops[k + 1].first);
+      piece.p0 = stops[k].second;
+      piece.p1 = stops[k + 1].second;
+      out.push_back(std::move(piece));
+    }
+  }
+  _N.edges.swap(out);
+}
 }  // namespace detail
 
 /// Computes the NAGES. `_tool_kernel` answers queries on the tool (patches set from `_fg`),
@@ -485,6 +535,7 @@ Nages compute_nages(const Mesh& _m, const BoundaryModelT<Mesh>& _bm, const ToolM
     }
     N.faces.push_back(NagesFace{p, patch_faces[p]});
   }
+  detail::split_lines_at_edge_ends(N, _point_merge * h);
   detail::merge_near_points(N, _point_merge * h);
   // every edge as an interpolating B-spline
   for (auto& e : N.edges) {
