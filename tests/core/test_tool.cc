@@ -455,6 +455,57 @@ TEST_CASE("feature graph: 32-sided prism") {
   }
 }
 
+TEST_CASE("feature graph: hysteresis keeps a crease near the threshold in one piece") {
+  // An open strip folded along the x axis: a flat half (y > 0) and a half rising at an angle
+  // b_i along crease edge i, alternating 28 and 33 degrees - a model edge of about 30 degrees
+  // as tessellation leaves it. Its ends reach the strip's boundary (features too, open mesh).
+  Soup s;
+  const int n = 10;
+  for (int i = 0; i <= n; ++i) {
+    const double b = (i % 2 ? 33.0 : 28.0) * M_PI / 180.0;
+    s.v.emplace_back(i, 0, 0);                         // C_i = 3i
+    s.v.emplace_back(i, 1, 0);                         // R_i = 3i + 1
+    s.v.emplace_back(i, -std::cos(b), std::sin(b));    // L_i = 3i + 2
+  }
+  for (int i = 0; i < n; ++i) {
+    const int C0 = 3 * i, R0 = 3 * i + 1, L0 = 3 * i + 2, C1 = C0 + 3, R1 = R0 + 3, L1 = L0 + 3;
+    s.f.push_back({C0, C1, R1});
+    s.f.push_back({C0, R1, R0});
+    s.f.push_back({C0, L0, C1});  // crease edge i's rising face: angle b_i
+    s.f.push_back({C1, L0, L1});
+  }
+  ToolMesh m = to_mesh(s);
+  auto crease_edges = [&](const FeatureGraph& g) {
+    int k = 0;
+    for (auto e : m.edges()) {
+      auto h = m.halfedge_handle(e, 0);
+      const int a = m.from_vertex_handle(h).idx(), b = m.to_vertex_handle(h).idx();
+      if (a % 3 == 0 && b % 3 == 0 && g.is_feature_edge[e.idx()]) ++k;
+    }
+    return k;
+  };
+  SUBCASE("without it, only the edges above 30 degrees are sharp") {
+    const FeatureGraph g = build_feature_graph(m, 30.0, 0.0);
+    CHECK(crease_edges(g) == 5);
+  }
+  SUBCASE("with it, the whole crease is one curve from boundary to boundary") {
+    const FeatureGraph g = build_feature_graph(m);
+    CHECK(crease_edges(g) == n);
+    int whole = 0;
+    for (const auto& c : g.curves) {
+      bool on_crease = true;
+      for (const auto& p : c.points) on_crease = on_crease && p[1] == 0 && p[2] == 0;
+      if (on_crease && c.edges.size() == std::size_t(n)) ++whole;
+    }
+    CHECK(whole == 1);
+  }
+  SUBCASE("a smooth surface has no chain to continue: an 18-sided prism's side edges (20 degrees) stay smooth") {
+    const FeatureGraph g = build_feature_graph(to_mesh(make_prism(18, 1.0, 2.0)));
+    CHECK(g.n_feature_edges() == 36);
+    CHECK(g.n_patches == 3);
+  }
+}
+
 TEST_CASE("feature graph: a sharp turn on a feature chain makes a corner") {
   // An open flat square: its boundary edges are features, each corner has exactly two of them
   // and turns by 90 degrees, so only the turn rule makes it a corner.

@@ -46,6 +46,10 @@ struct has_self_intersection<K, T, std::void_t<decltype(K::self_intersection(std
 /// Run-time knobs of a cut.
 struct CutOptions {
   double feature_angle_deg = 30.0;  ///< dihedral angle above which an edge is sharp (tool and mesh)
+  /// A sharp tool chain continues along edges above this fraction of feature_angle_deg that
+  /// carry on in its direction: an edge of the model near the threshold is tessellated a little
+  /// above and below it, and must not break into creases that stop in a smooth patch.
+  double feature_continue_ratio = 0.5;
   /// Intersection lines are closed loops; dangling ends nearer than this (x h) are numerical
   /// gaps and get joined (half a cell: the mesh cannot resolve a shorter piece anyway).
   double nages_gap_close = 0.5;
@@ -385,7 +389,7 @@ const CutReport& HexCutterT<Mesh, Traits>::cut_in_frame(Mesh& _m, const ToolMesh
   std::unique_ptr<Kernel> tk, bk;
   BoundaryModelT<Mesh> bm;
   timed("setup", [&](StageReport& st) {
-    fg = build_feature_graph(_tool, opt_.feature_angle_deg);
+    fg = build_feature_graph(_tool, opt_.feature_angle_deg, opt_.feature_continue_ratio);
     tk = std::make_unique<Kernel>(_tool);
     tk->set_patches(fg.face_patch, fg.n_patches);
     st.counts = {{"tool_feature_curves", double(fg.curves.size())}, {"tool_corners", double(fg.corners.size())}};

@@ -71,8 +71,15 @@ inline double tool_angle_deg(const Vec3& _a, const Vec3& _b) {
 
 /// Builds the feature graph. A boundary edge (open tool) counts as a feature edge; a degenerate
 /// face (no normal) makes its edges features, so degeneracies never merge patches silently.
+///
+/// Hysteresis (`_continue_ratio`): a sharp edge of the model whose dihedral lies near the
+/// threshold comes out of tessellation as a run of edges a little above and a little below it,
+/// and the pieces above would end inside a smooth patch (a crease that just stops). So a chain
+/// that dangles at a vertex continues along the edge there that carries on in its direction
+/// (turning less than `_angle_deg`) while that edge's dihedral is above `_continue_ratio` x
+/// `_angle_deg`. A smooth surface has no chain to continue, so its facet edges stay smooth.
 template <class MeshT = ToolMesh>
-inline FeatureGraph build_feature_graph(const MeshT& _m, double _angle_deg = 30.0) {
+inline FeatureGraph build_feature_graph(const MeshT& _m, double _angle_deg = 30.0, double _continue_ratio = 0.5) {
   using HH = typename MeshT::HalfedgeHandle;
   FeatureGraph g;
   g.angle_deg = _angle_deg;
@@ -94,6 +101,51 @@ inline FeatureGraph build_feature_graph(const MeshT& _m, double _angle_deg = 30.
       g.is_feature_edge[e.idx()] = 1;
       g.feature_edges.push_back(e.idx());
     }
+  }
+
+  // Hysteresis: continue dangling chains along weaker edges in their direction.
+  if (_continue_ratio > 0 && _continue_ratio < 1) {
+    const double cos_weak = std::cos(_continue_ratio * _angle_deg * M_PI / 180.0);
+    const double cos_turn = std::cos(_angle_deg * M_PI / 180.0);
+    std::vector<int> valence(nv, 0);
+    for (int e : g.feature_edges) {
+      const HH h = _m.halfedge_handle(_m.edge_handle(e), 0);
+      ++valence[_m.from_vertex_handle(h).idx()];
+      ++valence[_m.to_vertex_handle(h).idx()];
+    }
+    auto pos = [&](int v) { return detail::tool_vec3(_m.point(_m.vertex_handle(v))); };
+    std::vector<int> ends;
+    for (int v = 0; v < nv; ++v) if (valence[v] == 1) ends.push_back(v);
+    for (std::size_t k = 0; k < ends.size(); ++k) {
+      int v = ends[k];
+      if (valence[v] != 1) continue;
+      // the direction the chain arrives in
+      Vec3 dir = Vec3::Zero();
+      for (auto h : _m.voh_range(_m.vertex_handle(v)))
+        if (g.is_feature_edge[_m.edge_handle(h).idx()]) dir = pos(v) - pos(_m.to_vertex_handle(h).idx());
+      if (dir.norm() <= 0) continue;
+      dir.normalize();
+      HH best;
+      double best_cos = cos_turn;
+      for (auto h : _m.voh_range(_m.vertex_handle(v))) {
+        const auto e = _m.edge_handle(h);
+        if (g.is_feature_edge[e.idx()]) continue;
+        const auto f0 = _m.face_handle(h), f1 = _m.face_handle(_m.opposite_halfedge_handle(h));
+        if (!f0.is_valid() || !f1.is_valid() || !(fn[f0.idx()].dot(fn[f1.idx()]) < cos_weak)) continue;
+        Vec3 d = pos(_m.to_vertex_handle(h).idx()) - pos(v);
+        if (d.norm() <= 0) continue;
+        const double c = dir.dot(d / d.norm());
+        if (c > best_cos) { best_cos = c; best = h; }
+      }
+      if (!best.is_valid()) continue;
+      const int e = _m.edge_handle(best).idx();
+      g.is_feature_edge[e] = 1;
+      const int w = _m.to_vertex_handle(best).idx();
+      ++valence[v];
+      if (++valence[w] == 1) ends.push_back(w);
+    }
+    g.feature_edges.clear();
+    for (int e = 0; e < ne; ++e) if (g.is_feature_edge[e]) g.feature_edges.push_back(e);
   }
 
   // Corners: feature valence != 2, or a sharp turn between the two feature edges.
