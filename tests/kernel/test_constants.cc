@@ -65,7 +65,8 @@ TEST_CASE("constants: the inner node at a running-out chamfer may leave the shar
   // The public nut_chamfer case: the cone chamfer's intersection lines run out along the nut's
   // vertical edges at 10-17 degrees. With the slack the cut needs no relaxation and its worst
   // hex is 0.2837 (measured); held on the edge (slack 0), the pillow hexes there flatten to
-  // 0.049 even after the `widen` step.
+  // 0.049 (measured with relaxation for poor hexes off), and the `loosen` step the relaxation
+  // then takes for them, which grants the same slack node by node, gets back only to 0.193.
   const std::string dir = std::string(HEXCUT_SHARED_DIR) + "/cases/nut_chamfer";
   if (!readable(dir + "/mesh.vtk")) {
     MESSAGE("nut_chamfer not found under " << dir);
@@ -80,8 +81,15 @@ TEST_CASE("constants: the inner node at a running-out chamfer may leave the shar
   CHECK(with.quality.min >= 0.2837 - 0.02);
   o.smoothing.near_boundary_tol = 0.0;
   Cut without = cut(d, tool, o);
-  CHECK(without.quality.min < 0.15);
-  CHECK(without.quality.min < with.quality.min - 0.1);
+  CHECK(without.quality.min < 0.2);
+  CHECK(without.quality.min < with.quality.min - 0.07);
+  bool loosened = false;
+  for (const auto& e : without.report.relaxed) loosened = loosened || e.step == "loosen";
+  CHECK(loosened);
+  o.relax.acceptable_sj = 0.0;  // no hex counts as poor: only inverted ones are relaxed
+  Cut bare = cut(d, tool, o);
+  CHECK(bare.quality.min < 0.1);
+  CHECK(without.quality.min > bare.quality.min + 0.1);
 }
 
 /// One of the public cases under ../shared/cases, or nothing when they are not there.

@@ -52,13 +52,17 @@ public:
       std::vector<CellHandle> bad(_check.inverted);
       bad.insert(bad.end(), _check.twisted.begin(), _check.twisted.end());
       const bool widen = st == "widen";
-      if (widen) bad.insert(bad.end(), _check.poor.begin(), _check.poor.end());
+      // poor hexes get the steps that keep every feature within its tolerance (widen, loosen)
+      const bool for_poor = widen || st == "loosen";
+      const bool poor_only = bad.empty();
+      if (for_poor) bad.insert(bad.end(), _check.poor.begin(), _check.poor.end());
       if (bad.empty() || !_o.enabled) break;
+      if (poor_only && !for_poor) break;
       // per cell: 0 fine, 1 inverted, 2 twisted, 3 poor (the reason logged for its nodes)
       std::vector<unsigned char> is_bad(m_.n_cells_storage(), 0);
       for (CellHandle c : _check.inverted) is_bad[c.idx()] = 1;
       for (CellHandle c : _check.twisted) is_bad[c.idx()] = 2;
-      if (widen) for (CellHandle c : _check.poor) is_bad[c.idx()] = 3;
+      if (for_poor) for (CellHandle c : _check.poor) is_bad[c.idx()] = 3;
       auto reason = [&](VertexHandle v) {
         static const char* why[] = {"", "inverted hex", "twisted hex", "poor hex"};
         int r = 0;
@@ -122,6 +126,14 @@ public:
       const std::size_t bad_before = _check.bad_cells().size();
       const std::vector<Vec3> start_points = m_.points();
       const std::vector<NodeConstraint> start_constraint = c_;
+      const ResultCheck start_check = _check;
+      const std::size_t log_before = _log.size();
+      auto region_min = [&] {
+        double q = 2.0;
+        for (CellHandle c : _region) if (!m_.is_deleted(c)) q = std::min(q, Quality::evaluate(m_.cell_points(c)));
+        return q;
+      };
+      const double min_before = region_min();
       auto smooth = [&](bool _untangle) {
         ConstrainedSmootherT<Mesh, ToolKernel, BKernel, Quality> sm(m_, bm_, N_, tk_, bk_, c_, local, so);
         if (_untangle) sm.untangle(so, _o.acceptable_sj, _o.untangle_sweeps);
@@ -133,6 +145,13 @@ public:
         for (VertexHandle v : m_.vertices()) m_.set_point(v, start_points[v.idx()]);
         c_ = start_constraint;
         _check = smooth(false);
+      }
+      // a step taken for poor hexes alone is kept only if it raised the worst of them
+      if (poor_only && !(_check.bad_cells().empty() && region_min() > min_before)) {
+        for (VertexHandle v : m_.vertices()) m_.set_point(v, start_points[v.idx()]);
+        c_ = start_constraint;
+        _check = start_check;
+        _log.resize(log_before);
       }
     }
     return _check;
