@@ -63,6 +63,14 @@ target_link_libraries(hexcut_cgal INTERFACE hexcut CGAL::CGAL)
 target_compile_definitions(hexcut_cgal INTERFACE CGAL_DISABLE_ROUNDING_MATH_CHECK)
 set_target_properties(hexcut_cgal PROPERTIES EXPORT_NAME cgal)
 
+# --- hexcut_exodus: Exodus II support for the CLI and the tests (build tree only) ---------------
+add_library(hexcut_exodus INTERFACE)
+if(HEXCUT_WITH_EXODUS)
+  target_include_directories(hexcut_exodus INTERFACE ${HEXCUT_EXODUS_INCLUDE_DIR})
+  target_link_libraries(hexcut_exodus INTERFACE ${HEXCUT_EXODUS_LIBRARY} ${HEXCUT_NETCDF_LIBRARY})
+  target_compile_definitions(hexcut_exodus INTERFACE HEXCUT_WITH_EXODUS)
+endif()
+
 include(hexcut_install)
 
 # --- API documentation: `cmake --build build --target docs` (when doxygen is installed) ---

@@ -17,3 +17,16 @@ else()
   set(HEXCUT_WITH_TBB_DEFAULT OFF)
 endif()
 option(HEXCUT_WITH_TBB "Parallel loops with oneTBB" ${HEXCUT_WITH_TBB_DEFAULT})
+
+# Exodus II is optional (Debian: libexodusii-dev): with it IO/Exodus.hh reads and writes .exo.
+# It is a build-tree target for the CLI and the tests; a consumer links libexoIIv2c itself and
+# defines HEXCUT_WITH_EXODUS.
+find_path(HEXCUT_EXODUS_INCLUDE_DIR exodusII.h)
+find_library(HEXCUT_EXODUS_LIBRARY NAMES exoIIv2c exodus)
+find_library(HEXCUT_NETCDF_LIBRARY NAMES netcdf)
+if(HEXCUT_EXODUS_INCLUDE_DIR AND HEXCUT_EXODUS_LIBRARY AND HEXCUT_NETCDF_LIBRARY)
+  set(HEXCUT_WITH_EXODUS_DEFAULT ON)
+else()
+  set(HEXCUT_WITH_EXODUS_DEFAULT OFF)
+endif()
+option(HEXCUT_WITH_EXODUS "Exodus II reading and writing (libexodusii)" ${HEXCUT_WITH_EXODUS_DEFAULT})

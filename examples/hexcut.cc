@@ -1,6 +1,6 @@
 // hexcut INPUT TOOL [TOOL2 ...] [-t TOOL]... -o OUTPUT [options]   (hexcut --help lists them)
 //
-// Cuts an all-hex mesh (.vtk legacy, .vtu, .msh or .inp) by closed triangulated tools (.stl .off .obj .ply),
+// Cuts an all-hex mesh (.vtk legacy, .vtu, .msh, .inp or .exo) by closed triangulated tools (.stl .off .obj .ply),
 // one after the other: the output is mesh minus tools, whose new boundary matches the tools'
 // corners, edges and faces.
 // Exit codes: 0 a valid mesh was written; 1 it was, but its least scaled Jacobian is below
@@ -43,7 +43,8 @@ const char* const help_text =
     "  INPUT, -o OUTPUT     hex mesh: .vtk (legacy, ASCII or binary), .vtu (VTK XML, binary\n"
     "                       appended, uncompressed; sets as hexcut_nset:/hexcut_elset:/\n"
     "                       hexcut_sideset: arrays), .msh (2.2 or 4.1) or .inp (Abaqus/CalculiX\n"
-    "                       C3D8 deck with *NSET, *ELSET, *SURFACE); the output's sets add\n"
+    "                       C3D8 deck with *NSET, *ELSET, *SURFACE) or .exo/.e (Exodus II:\n"
+    "                       blocks, node, side and element sets, variables); the output's sets add\n"
     "                       cut_surface, cut_face_K, cut_curve_K, pillow_layer\n"
     "  TOOL, -t TOOL        closed, outward, not self-intersecting triangle surface:\n"
     "                       .stl (ASCII or binary), .off, .obj or .ply; repeatable\n"
@@ -187,8 +188,10 @@ void check_paths(const Args& _a) {
   }
   if (!_a.output.empty()) {
     const std::string ext = hexcut::detail::mesh_extension(_a.output);
-    if (ext != ".vtk" && ext != ".vtu" && ext != ".msh" && ext != ".inp")
-      refuse("-o '" + _a.output + "': unknown output format '" + ext + "' (expected .vtk, .vtu, .msh or .inp)");
+    if (ext != ".vtk" && ext != ".vtu" && ext != ".msh" && ext != ".inp" && ext != ".exo" && ext != ".e")
+      refuse("-o '" + _a.output + "': unknown output format '" + ext + "' (expected .vtk, .vtu, .msh, .inp or .exo)");
+    if ((ext == ".exo" || ext == ".e") && !hexcut::exodus_available())
+      refuse("-o '" + _a.output + "': Exodus II support was not built (install libexodusii-dev and rebuild)");
     if (_a.binary && ext != ".vtk") refuse("--binary applies to .vtk output only");
   }
   if (!_a.nages.empty()) {

@@ -3,7 +3,8 @@
 # hexcut_configure [cmake args...]: configures build/ (Release) once, re-runs cheaply after.
 
 HEXCUT_APT_PACKAGES="libopenmesh-dev libeigen3-dev libcgal-dev doctest-dev libgmp-dev libmpfr-dev
-  libboost-dev libtbb-dev libbenchmark-dev cmake g++ ccache python3-meshio calculix-ccx"
+  libboost-dev libtbb-dev libbenchmark-dev cmake g++ ccache python3-meshio calculix-ccx
+  libexodusii-dev python3-netcdf4"
 HEXCUT_BUILD_DIR=${HEXCUT_BUILD_DIR:-build}
 
 hexcut_deps() {

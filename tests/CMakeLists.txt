@@ -9,7 +9,7 @@ file(GLOB HEXCUT_KERNEL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/kern
 add_subdirectory(fuzz)
 
 add_executable(hexcut_core_tests main.cc ${HEXCUT_CORE_TESTS})
-target_link_libraries(hexcut_core_tests PRIVATE hexcut::hexcut doctest::doctest)
+target_link_libraries(hexcut_core_tests PRIVATE hexcut::hexcut hexcut_exodus doctest::doctest)
 target_compile_definitions(hexcut_core_tests PRIVATE
   HEXCUT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   HEXCUT_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")

@@ -104,4 +104,42 @@ import meshio; m = meshio.read('out.msh'); t = m.field_data['fixed_bottom'][0]
 print(sum(int((p == t).sum()) for p, c in zip(m.cell_data['gmsh:physical'], m.cells) if c.type == 'quad'))" | tail -1)
   [[ "$n_msh" == "$n_inp" ]] && ok "fixed_bottom in the MSH (meshio): the same $n_inp quadrangles" || bad "fixed_bottom in the MSH (meshio)" "$n_msh vs $n_inp"
 else echo "skip meshio (python3-meshio not installed)"; fi
+# Exodus II: the two volume groups become two named blocks, the side sets keep their sides
+# (MeshData's S1 is Exodus's side 5), and cut_surface has as many sides as in the deck, the
+# VTU and the MSH; meshio reads the file.
+n_cut_inp=$(sed -n '/^\*SURFACE, NAME=cut_surface, TYPE=ELEMENT$/,/^\*/p' out.inp | grep -c ', S[1-6]$')
+if /usr/bin/python3 -c "import meshio" 2>/dev/null; then
+  n_cut=$(/usr/bin/python3 -c "
+import meshio
+v = meshio.read('out.vtu').cell_data_dict['hexcut_sideset:cut_surface']['hexahedron']
+m = meshio.read('out.msh'); t = m.field_data['cut_surface'][0]
+q = sum(int((p == t).sum()) for p, c in zip(m.cell_data['gmsh:physical'], m.cells) if c.type == 'quad')
+print(sum(bin(int(x)).count('1') for x in v), q)" | tail -1)
+  [[ "$n_cut" == "$n_cut_inp $n_cut_inp" ]] && ok "cut_surface: $n_cut_inp sides in the deck, the VTU and the MSH" || bad "cut_surface counts" "deck $n_cut_inp, VTU and MSH $n_cut"
+fi
+err=$("$cut" in.msh "$data/cylinder.stl" -o out.exo -q 2>&1); rc=$?
+if [[ $rc -eq 2 && "$err" == *"Exodus II support was not built"* ]]; then
+  echo "skip Exodus II (not built)"
+elif [[ $rc -ne 0 || ! -s out.exo ]]; then bad "cut writes out.exo" "rc $rc: $err"
+else
+  ok "cut writes out.exo"
+  if /usr/bin/python3 -c "import netCDF4" 2>/dev/null; then
+    got=$(/usr/bin/python3 -c "
+import netCDF4, numpy as np
+d = netCDF4.Dataset('out.exo'); d.set_auto_chartostring(False)
+names = lambda k: [b''.join(r).rstrip(b'\\0').decode() for r in np.array(d.variables[k][:])]
+blocks = names('eb_names'); ss = names('ss_names')
+fb = ss.index('fixed_bottom') + 1; cs = ss.index('cut_surface') + 1
+sides = np.array(d.variables['side_ss%d' % fb][:])
+print(','.join(blocks), len(sides), int((sides == 5).sum()), len(np.array(d.variables['side_ss%d' % cs][:])))")
+    [[ "$got" == "steel,rubber $n_inp $n_inp $n_cut_inp" ]] && ok "Exodus: blocks steel and rubber, fixed_bottom $n_inp sides (all side 5), cut_surface $n_cut_inp sides" || bad "Exodus blocks and side sets" "$got (want steel,rubber $n_inp $n_inp $n_cut_inp)"
+  else echo "skip Exodus contents (python3-netcdf4 not installed)"; fi
+  if /usr/bin/python3 -c "import meshio, netCDF4" 2>/dev/null; then
+    got=$(/usr/bin/python3 -c "
+import meshio; m = meshio.read('out.exo')
+print(len(m.cells_dict['hexahedron']), len(m.point_sets['cut_surface']) > 0, 'hexcut_sj' in m.cell_data)" | tail -1)
+    n_hex=$(/usr/bin/python3 -c "import meshio; print(len(meshio.read('out.vtu').cells_dict['hexahedron']))" | tail -1)
+    [[ "$got" == "$n_hex True True" ]] && ok "meshio reads out.exo: $n_hex hexes, node set cut_surface, hexcut_sj" || bad "meshio reads out.exo" "$got (want $n_hex True True)"
+  fi
+fi
 exit $fail

@@ -1179,3 +1179,64 @@ TEST_CASE("io: MSH side sets are written as named physical surfaces and read bac
   check_io_error([&] { hexcut::write_msh(io_path("bad_sides_w.msh"), bad); }, io_path("bad_sides_w.msh"), "side set 'wall'", "out of range");
   CHECK(!fs::exists(io_path("bad_sides_w.msh")));
 }
+
+TEST_CASE("io: Exodus II round trip keeps blocks, sets and variables, and the cell order") {
+  if (!hexcut::exodus_available()) {
+    MESSAGE("Exodus II support not built: skipped");
+    return;
+  }
+  MeshData m = make_grid(3, 2, 2);
+  // two volume tags, interleaved: the file holds the cells block by block, the reader
+  // restores the input order from the element id map
+  DataArray tag{"gmsh:physical", 1, true, {}};
+  for (std::size_t c = 0; c < m.hexes.size(); ++c) tag.values.push_back(c % 3 == 0 ? 7 : 2);
+  m.cell_data.push_back(tag);
+  m.group_names = {{3, 7, "steel"}, {3, 2, "rubber"}};
+  DataArray t{"T", 1, false, {}}, u{"u", 3, false, {}};
+  for (std::size_t i = 0; i < m.points.size(); ++i) {
+    t.values.push_back(100.0 * m.points[i].x() + 0.125);
+    for (int k = 0; k < 3; ++k) u.values.push_back(double(i) + 0.25 * k);
+  }
+  m.point_data = {t, u};
+  m.node_sets = {{"fixed", {0, 1, 2, 5}}, {"load", {7}}};
+  m.element_sets = {{"core", {0, 3, 4}}};
+  m.side_sets = {{"bottom", {{0, 0}, {1, 0}, {2, 0}}}, {"walls", {{5, 3}, {5, 4}, {11, 1}, {10, 2}, {9, 5}}}};
+  const std::string p = io_path("rt.exo");
+  hexcut::write_mesh(p, m);
+  const MeshData r = hexcut::read_mesh(p);
+  CHECK(same_bits(r.points, m.points));
+  CHECK(r.hexes == m.hexes);
+  const DataArray* rt = nullptr;
+  for (const auto& a : r.cell_data) if (a.name == "gmsh:physical") rt = &a;
+  REQUIRE(rt);
+  CHECK(rt->values == tag.values);
+  int named = 0;
+  for (const auto& g : r.group_names) named += (g.dim == 3 && g.tag == 7 && g.name == "steel") + (g.dim == 3 && g.tag == 2 && g.name == "rubber");
+  CHECK(named == 2);
+  REQUIRE(r.point_data.size() == 4);  // T, u_0, u_1, u_2
+  CHECK(r.point_data[0].name == "T");
+  CHECK(r.point_data[0].values == t.values);
+  CHECK(r.point_data[2].name == "u_1");
+  for (std::size_t i = 0; i < m.points.size(); ++i) CHECK(r.point_data[2].values[i] == u.values[3 * i + 1]);
+  REQUIRE(r.node_sets.size() == 2);
+  CHECK(r.node_sets[0].name == "fixed");
+  CHECK(r.node_sets[0].nodes == m.node_sets[0].nodes);
+  CHECK(r.node_sets[1].nodes == m.node_sets[1].nodes);
+  REQUIRE(r.element_sets.size() == 1);
+  CHECK(r.element_sets[0].name == "core");
+  CHECK(r.element_sets[0].cells == m.element_sets[0].cells);
+  REQUIRE(r.side_sets.size() == 2);
+  CHECK(r.side_sets[0].name == "bottom");
+  CHECK(r.side_sets[0].sides == m.side_sets[0].sides);
+  CHECK(r.side_sets[1].sides == m.side_sets[1].sides);
+  // the cell arrays come back (a 2-component one as two variables)
+  for (const auto& a : r.cell_data)
+    if (a.name == "temperature") CHECK(a.values == m.cell_data[1].values);
+  // a file that is not Exodus, and one cut short, are refused with the reason
+  auto write_text = [](const std::string& _p, const std::string& _s) { std::ofstream(_p, std::ios::binary) << _s; };
+  write_text(io_path("bad.exo"), "not a netcdf file\n");
+  CHECK_THROWS_AS(hexcut::read_mesh(io_path("bad.exo")), hexcut::IoError);
+  const std::string whole = slurp(p);
+  write_text(io_path("cut.exo"), whole.substr(0, whole.size() / 2));
+  CHECK_THROWS_AS(hexcut::read_mesh(io_path("cut.exo")), hexcut::IoError);
+}

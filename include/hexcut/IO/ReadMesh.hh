@@ -6,6 +6,7 @@
 ///
 ///   MeshData m = hexcut::read_mesh("part.msh");
 ///   hexcut::write_mesh("part.vtk", m);
+#include <hexcut/IO/Exodus.hh>
 #include <hexcut/IO/ReadINP.hh>
 #include <hexcut/IO/ReadMSH.hh>
 #include <hexcut/IO/ReadVTK.hh>
@@ -29,7 +30,7 @@ inline std::string mesh_extension(const std::string& _path) {
 [[noreturn]] inline void unknown_mesh_extension(const std::string& _path, const std::string& _ext) {
   throw IoError(_path, "file name",
                 (_ext.empty() ? std::string("no extension") : "unknown extension '" + _ext + "'") +
-                    "; expected .vtk, .vtu, .msh or .inp");
+                    "; expected .vtk, .vtu, .msh, .inp or .exo");
 }
 
 } // namespace detail
@@ -43,6 +44,7 @@ inline MeshData read_mesh(const std::string& _path) {
   if (ext == ".vtu") return read_vtu(_path);
   if (ext == ".msh") return read_msh(_path);
   if (ext == ".inp") return read_inp(_path);
+  if (ext == ".exo" || ext == ".e") return read_exodus(_path);
   detail::unknown_mesh_extension(_path, ext);
 }
 
@@ -54,6 +56,7 @@ inline void write_mesh(const std::string& _path, const MeshData& _m) {
   if (ext == ".vtu") return write_vtu(_path, _m);
   if (ext == ".msh") return write_msh(_path, _m);
   if (ext == ".inp") return write_inp(_path, _m);
+  if (ext == ".exo" || ext == ".e") return write_exodus(_path, _m);
   detail::unknown_mesh_extension(_path, ext);
 }
 
