@@ -274,8 +274,13 @@ inline void write_exodus(const std::string& _path, const MeshData& _m) {
 
   // the library writes its own file: write it beside the target, then copy it through an
   // AtomicFile so a failed or interrupted write leaves nothing behind
-  const std::string tmp = _path + ".exo-tmp";
-  struct Remove { std::string p; ~Remove() { std::remove(p.c_str()); } } remove_tmp{tmp};
+  const std::string tmp = _path + ".exo-tmp-" + std::to_string(long(::getpid()));
+  // (registered, so a signal mid-write removes it too)
+  struct Remove {
+    std::string p;
+    int slot;
+    ~Remove() { std::remove(p.c_str()); if (slot >= 0) detail::unregister_temp(slot); }
+  } remove_tmp{tmp, detail::register_temp(tmp)};
   {
     ex_opts(0);
     int cpu = sizeof(double), io = sizeof(double);
