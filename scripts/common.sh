@@ -4,7 +4,7 @@
 
 HEXCUT_APT_PACKAGES="libopenmesh-dev libeigen3-dev libcgal-dev doctest-dev libgmp-dev libmpfr-dev
   libboost-dev libtbb-dev libbenchmark-dev cmake g++ ccache python3-meshio calculix-ccx
-  libexodusii-dev python3-netcdf4"
+  libexodusii-dev python3-netcdf4 xvfb xauth"
 HEXCUT_BUILD_DIR=${HEXCUT_BUILD_DIR:-build}
 
 hexcut_deps() {

@@ -67,6 +67,10 @@ if(HEXCUT_BUILD_EXAMPLES)
     COMMAND ${HEXCUT_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/msh_groups_cli.sh
       $<TARGET_FILE:hexcut-cli> ${PROJECT_SOURCE_DIR}/examples/data)
   set_tests_properties(hexcut_cli_msh_groups PROPERTIES TIMEOUT 300 LABELS cli)
+  add_test(NAME hexcut_cli_render
+    COMMAND ${HEXCUT_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_cli.sh
+      $<TARGET_FILE:hexcut-cli> ${PROJECT_SOURCE_DIR}/examples/data ${PROJECT_SOURCE_DIR}/scripts/render.py)
+  set_tests_properties(hexcut_cli_render PROPERTIES TIMEOUT 300 LABELS cli)
   add_test(NAME hexcut_cli_inp
     COMMAND ${HEXCUT_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/inp_cli.sh
       $<TARGET_FILE:hexcut-cli> ${PROJECT_SOURCE_DIR}/examples/data)
