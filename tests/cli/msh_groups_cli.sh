@@ -117,6 +117,13 @@ q = sum(int((p == t).sum()) for p, c in zip(m.cell_data['gmsh:physical'], m.cell
 print(sum(bin(int(x)).count('1') for x in v), q)" | tail -1)
   [[ "$n_cut" == "$n_cut_inp $n_cut_inp" ]] && ok "cut_surface: $n_cut_inp sides in the deck, the VTU and the MSH" || bad "cut_surface counts" "deck $n_cut_inp, VTU and MSH $n_cut"
 fi
+if /usr/bin/python3 -c "import meshio" 2>/dev/null; then
+  got=$(/usr/bin/python3 -c "
+import meshio; m = meshio.read('out.inp')
+s = {k: sum(len(x) for x in v) for k, v in m.cell_sets.items()}
+print(s.get('steel', 0) + s.get('rubber', 0) == len(m.cells_dict['hexahedron']), s.get('steel', 0) > 0, s.get('rubber', 0) > 0, len(m.point_sets.get('cut_surface', [])) > 0)" | tail -1)
+  [[ "$got" == "True True True True" ]] && ok "meshio reads out.inp: ELSETs steel and rubber cover every hex, NSET cut_surface" || bad "meshio reads out.inp" "$got"
+fi
 err=$("$cut" in.msh "$data/cylinder.stl" -o out.exo -q 2>&1); rc=$?
 if [[ $rc -eq 2 && "$err" == *"Exodus II support was not built"* ]]; then
   echo "skip Exodus II (not built)"
