@@ -10,7 +10,9 @@ HEXCUT_BUILD_DIR=${HEXCUT_BUILD_DIR:-build}
 hexcut_deps() {
   local missing=() p
   for p in $HEXCUT_APT_PACKAGES; do
-    dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")
+    # installed, not merely known: a removed package keeps a dpkg entry (and "dpkg -s" succeeds)
+    # while its configuration files remain
+    [[ $(dpkg-query -W -f='${Status}' "$p" 2>/dev/null) == "install ok installed" ]] || missing+=("$p")
   done
   if [ ${#missing[@]} -eq 0 ]; then
     return 0
