@@ -1237,6 +1237,11 @@ TEST_CASE("io: Exodus II round trip keeps blocks, sets and variables, and the ce
   write_text(io_path("bad.exo"), "not a netcdf file\n");
   CHECK_THROWS_AS(hexcut::read_mesh(io_path("bad.exo")), hexcut::IoError);
   const std::string whole = slurp(p);
-  write_text(io_path("cut.exo"), whole.substr(0, whole.size() / 2));
-  CHECK_THROWS_AS(hexcut::read_mesh(io_path("cut.exo")), hexcut::IoError);
+  // (NetCDF opens a classic file cut short and reads the missing data as fill: the reader
+  // checks the length its header declares, to the last byte)
+  for (std::size_t keep : {whole.size() / 2, whole.size() - 4, whole.size() - 1}) {
+    CAPTURE(keep);
+    write_text(io_path("cut.exo"), whole.substr(0, keep));
+    CHECK_THROWS_AS(hexcut::read_mesh(io_path("cut.exo")), hexcut::IoError);
+  }
 }

@@ -52,6 +52,98 @@ struct ExodusFile {
 inline void exodus_check(int _rc, const std::string& _path, const char* _what) {
   if (_rc < 0) throw IoError(_path, _what, "Exodus II library error");
 }
+
+/// A classic NetCDF file (the Exodus default) cut short still opens, and its missing data reads
+/// as fill values. So the header is read (CDF-1, -2 and -5: magic, record count, dimensions,
+/// attributes, then each variable's size and offset) and the file must reach the end of every
+/// fixed-size variable and of the last record (unpadded: the format may leave the padding off at
+/// the very end). NetCDF-4 files are HDF5, which checks itself.
+inline void exodus_check_length(const std::string& _path) {
+  std::FILE* f = std::fopen(_path.c_str(), "rb");
+  if (!f) return;
+  struct Close { std::FILE* f; ~Close() { std::fclose(f); } } close_f{f};
+  bool ok = true;
+  auto get = [&](int _n) {  // big-endian unsigned of _n bytes
+    unsigned long long v = 0;
+    for (int i = 0; i < _n; ++i) {
+      const int c = std::fgetc(f);
+      if (c == EOF) { ok = false; return 0ULL; }
+      v = (v << 8) | unsigned(c);
+    }
+    return v;
+  };
+  auto skip = [&](unsigned long long _n) {
+    if (!ok || _n > (1ULL << 40) || std::fseek(f, long(_n), SEEK_CUR) != 0) ok = false;
+  };
+  char magic[3] = {0, 0, 0};
+  if (std::fread(magic, 1, 3, f) != 3 || magic[0] != 'C' || magic[1] != 'D' || magic[2] != 'F') return;
+  const int version = int(get(1));
+  if (version != 1 && version != 2 && version != 5) return;
+  const int nb = version == 5 ? 8 : 4;  // size of counts
+  const unsigned long long numrecs = get(nb);
+  if (numrecs == (version == 5 ? ~0ULL : 0xFFFFFFFFULL)) return;  // streaming: no count
+  auto type_size = [](unsigned long long _t) -> unsigned long long {
+    switch (_t) {
+      case 1: case 2: case 7: return 1;
+      case 3: case 8: return 2;
+      case 4: case 5: case 9: return 4;
+      case 6: case 10: case 11: return 8;
+      default: return 0;
+    }
+  };
+  auto name = [&] { skip((get(nb) + 3) / 4 * 4); };
+  auto atts = [&] {
+    const unsigned long long tag = get(4), n = get(nb);
+    if (tag == 0) return;
+    for (unsigned long long i = 0; i < n && ok; ++i) {
+      name();
+      const unsigned long long t = type_size(get(4)), cnt = get(nb);
+      if (t == 0) { ok = false; return; }
+      skip((t * cnt + 3) / 4 * 4);
+    }
+  };
+  // dimensions: which is the record dimension (length 0)
+  std::vector<unsigned long long> dim_len;
+  {
+    const unsigned long long tag = get(4), n = get(nb);
+    if (tag != 0)
+      for (unsigned long long i = 0; i < n && ok && i < 100000; ++i) { name(); dim_len.push_back(get(nb)); }
+  }
+  atts();
+  unsigned long long need = 0, rec_size = 0, rec_last = ~0ULL, rec_last_bytes = 0;
+  {
+    const unsigned long long tag = get(4), n = get(nb);
+    if (tag != 0)
+      for (unsigned long long i = 0; i < n && ok && i < 1000000; ++i) {
+        name();
+        const unsigned long long nd = get(nb);
+        bool rec = false;
+        unsigned long long count = 1;  // values per variable (per record)
+        for (unsigned long long d = 0; d < nd && ok && d < 1024; ++d) {
+          const unsigned long long id = get(nb);
+          const unsigned long long len = id < dim_len.size() ? dim_len[id] : 0;
+          if (d == 0 && len == 0) rec = true;
+          else count *= len;
+        }
+        atts();
+        const unsigned long long t = type_size(get(4));
+        const unsigned long long vsize = get(nb), begin = get(version == 1 ? 4 : 8);
+        const unsigned long long bytes = t * count;  // unpadded: the file may end right after it
+        if (rec) {
+          rec_size += vsize;
+          if (rec_last == ~0ULL || begin > rec_last) { rec_last = begin; rec_last_bytes = bytes; }
+        } else {
+          need = std::max(need, begin + bytes);
+        }
+      }
+  }
+  if (!ok) return;  // a header the library opened but we cannot walk: leave it to the library
+  if (rec_last != ~0ULL && numrecs > 0) need = std::max(need, rec_last + (numrecs - 1) * rec_size + rec_last_bytes);
+  std::error_code ec;
+  const auto have = std::filesystem::file_size(_path, ec);
+  if (!ec && have < need)
+    throw IoError(_path, "byte " + std::to_string(have), "truncated: the header declares " + std::to_string(need) + " bytes");
+}
 #endif
 
 }  // namespace detail
@@ -80,6 +172,7 @@ inline MeshData read_exodus(const std::string& _path) {
   detail::ExodusFile f;
   f.id = ex_open(_path.c_str(), EX_READ, &cpu, &io, &version);
   if (f.id < 0) throw IoError(_path, "open", "not an Exodus II file (or truncated)");
+  detail::exodus_check_length(_path);
   ex_init_params ip{};
   detail::exodus_check(ex_get_init_ext(f.id, &ip), _path, "header");
   if (ip.num_dim != 3) throw IoError(_path, "header", std::to_string(ip.num_dim) + "-D mesh; only 3-D hex meshes are read");
