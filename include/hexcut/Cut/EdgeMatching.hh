@@ -146,6 +146,23 @@ void match_edges_in_order(const Mesh& _m, const BoundaryModelT<Mesh>& _bm, const
       // nodes; a closed one in three, from anchors at thirds of its length.
       std::vector<int> anc;
       std::vector<double> s;
+      // three distinct anchors at thirds of the curve (the first given when _first >= 0, at
+      // s = 0), each reserved from the others while they are found
+      auto anchors_at_thirds = [&](int _first) {
+        anc.clear();
+        s.clear();
+        if (_first >= 0) { anc.push_back(_first); s.push_back(0.0); _S.assigned[_first] = 1; }
+        bool good = true;
+        for (int k = int(anc.size()); k < 3; ++k) {
+          const int n = anchor(C.at(L * k / 3.0));
+          if (n < 0) { good = false; break; }
+          anc.push_back(n);
+          s.push_back(C.project(G.pos[n]).s);
+          _S.assigned[n] = 1;  // reserve it from the other legs
+        }
+        for (int n : anc) _S.assigned[n] = 0;
+        return good && anc[0] != anc[1] && anc[1] != anc[2] && anc[0] != anc[2];
+      };
       if (!C.closed()) {
         int a = E.p0 >= 0 ? _S.point_node[E.p0] : -1, b = E.p1 >= 0 ? _S.point_node[E.p1] : -1;
         if (a < 0) a = detail::nearest_node(_m, _Q, _S, C.front(), ok);
@@ -155,29 +172,12 @@ void match_edges_in_order(const Mesh& _m, const BoundaryModelT<Mesh>& _bm, const
         s = {0.0, L};
         if (a == b) {
           // a loop through one junction: three legs, like a closed curve anchored at the point
-          _S.assigned[a] = 1;
-          const int m1 = anchor(C.at(L / 3.0));
-          if (m1 >= 0) _S.assigned[m1] = 1;
-          const int m2 = anchor(C.at(2.0 * L / 3.0));
-          _S.assigned[a] = 0;
-          if (m1 >= 0) _S.assigned[m1] = 0;
-          if (m1 < 0 || m2 < 0 || m1 == m2) { _failed.push_back(ei); continue; }
-          const double s1 = C.project(G.pos[m1]).s, s2 = C.project(G.pos[m2]).s;
-          if (!(0 < s1 && s1 < s2 && s2 < L)) { _failed.push_back(ei); continue; }
-          anc = {a, m1, m2, a};
-          s = {0.0, s1, s2, L};
+          if (!anchors_at_thirds(a) || !(0 < s[1] && s[1] < s[2] && s[2] < L)) { _failed.push_back(ei); continue; }
+          anc.push_back(a);
+          s.push_back(L);
         }
       } else {
-        bool good = true;
-        for (int k = 0; k < 3; ++k) {
-          const int n = anchor(C.at(L * k / 3.0));
-          if (n < 0) { good = false; break; }
-          anc.push_back(n);
-          s.push_back(C.project(G.pos[n]).s);
-          _S.assigned[n] = 1;  // reserve it from the other legs
-        }
-        for (int n : anc) _S.assigned[n] = 0;
-        if (!good || anc[0] == anc[1] || anc[1] == anc[2] || anc[0] == anc[2]) { _failed.push_back(ei); continue; }
+        if (!anchors_at_thirds(-1)) { _failed.push_back(ei); continue; }
         anc.push_back(anc[0]);
         s.push_back(s[0]);  // legs wrap: see below
       }

@@ -57,7 +57,6 @@ public:
       const bool poor_only = bad.empty();
       if (for_poor) bad.insert(bad.end(), _check.poor.begin(), _check.poor.end());
       if (bad.empty() || !_o.enabled) break;
-      if (poor_only && !for_poor) break;
       // per cell: 0 fine, 1 inverted, 2 twisted, 3 poor (the reason logged for its nodes)
       std::vector<unsigned char> is_bad(m_.n_cells_storage(), 0);
       for (CellHandle c : _check.inverted) is_bad[c.idx()] = 1;
@@ -133,7 +132,11 @@ public:
         for (CellHandle c : _region) if (!m_.is_deleted(c)) q = std::min(q, Quality::evaluate(m_.cell_points(c)));
         return q;
       };
-      const double min_before = region_min();
+      const double min_before = poor_only ? region_min() : 0.0;
+      auto restore = [&] {
+        for (VertexHandle v : m_.vertices()) m_.set_point(v, start_points[v.idx()]);
+        c_ = start_constraint;
+      };
       auto smooth = [&](bool _untangle) {
         ConstrainedSmootherT<Mesh, ToolKernel, BKernel, Quality> sm(m_, bm_, N_, tk_, bk_, c_, local, so);
         if (_untangle) sm.untangle(so, _o.acceptable_sj, _o.untangle_sweeps);
@@ -142,14 +145,12 @@ public:
       };
       _check = smooth(_o.untangle_sweeps > 0);
       if (_o.untangle_sweeps > 0 && _check.bad_cells().size() > bad_before) {
-        for (VertexHandle v : m_.vertices()) m_.set_point(v, start_points[v.idx()]);
-        c_ = start_constraint;
+        restore();
         _check = smooth(false);
       }
       // a step taken for poor hexes alone is kept only if it raised the worst of them
       if (poor_only && !(_check.bad_cells().empty() && region_min() > min_before)) {
-        for (VertexHandle v : m_.vertices()) m_.set_point(v, start_points[v.idx()]);
-        c_ = start_constraint;
+        restore();
         _check = start_check;
         _log.resize(log_before);
       }

@@ -49,6 +49,26 @@ struct ExodusFile {
   ~ExodusFile() { if (id >= 0) ex_close(id); }
 };
 
+/// Names pass to and from the library as char*[]: here, rows of one fixed width in one block,
+/// NUL-filled, each row's pointer in `ptr` (rows hold up to MAX_STR_LENGTH characters).
+struct ExodusNames {
+  static constexpr std::size_t width = MAX_STR_LENGTH + 2;
+  std::vector<char> rows;
+  std::vector<char*> ptr;
+  explicit ExodusNames(std::size_t _n) : rows(std::max<std::size_t>(_n, 1) * width, 0) {
+    for (std::size_t i = 0; i < _n; ++i) ptr.push_back(rows.data() + i * width);
+  }
+  explicit ExodusNames(const std::vector<std::string>& _names) : ExodusNames(_names.size()) {
+    for (std::size_t i = 0; i < _names.size(); ++i)
+      std::copy_n(_names[i].begin(), std::min<std::size_t>(_names[i].size(), MAX_STR_LENGTH), ptr[i]);
+  }
+  std::vector<std::string> strings() const {
+    std::vector<std::string> o;
+    for (char* p : ptr) o.emplace_back(p, strnlen(p, width - 1));
+    return o;
+  }
+};
+
 inline void exodus_check(int _rc, const std::string& _path, const char* _what) {
   if (_rc < 0) throw IoError(_path, _what, "Exodus II library error");
 }
@@ -188,14 +208,9 @@ inline MeshData read_exodus(const std::string& _path) {
     if (!m.points[i].allFinite()) throw IoError(_path, "node " + std::to_string(i + 1), "non-finite coordinate");
   }
   auto names_of = [&](ex_entity_type _t, int _n) {
-    const std::size_t w = MAX_STR_LENGTH + 2;
-    std::vector<char> rows(std::size_t(std::max(_n, 1)) * w, 0);
-    std::vector<char*> ptr;
-    for (int i = 0; i < _n; ++i) ptr.push_back(rows.data() + std::size_t(i) * w);
-    std::vector<std::string> out(std::max(_n, 0));
-    if (_n > 0 && ex_get_names(f.id, _t, ptr.data()) >= 0)
-      for (int i = 0; i < _n; ++i) out[i] = std::string(ptr[i], strnlen(ptr[i], w - 1));
-    return out;
+    detail::ExodusNames b{std::size_t(std::max(_n, 0))};
+    if (_n > 0 && ex_get_names(f.id, _t, b.ptr.data()) < 0) return std::vector<std::string>(std::size_t(_n));
+    return b.strings();
   };
   // blocks, in file order
   std::vector<int> block_ids(std::max<int64_t>(ip.num_elem_blk, 0));
@@ -300,14 +315,9 @@ inline MeshData read_exodus(const std::string& _path) {
   });
   // variables at the last time step
   auto var_names = [&](ex_entity_type _t, int _nv) {
-    const std::size_t w = MAX_STR_LENGTH + 2;
-    std::vector<char> rows(std::size_t(std::max(_nv, 1)) * w, 0);  // one block: see the writer
-    std::vector<char*> ptr;
-    for (int i = 0; i < _nv; ++i) ptr.push_back(rows.data() + std::size_t(i) * w);
-    ex_get_variable_names(f.id, _t, _nv, ptr.data());
-    std::vector<std::string> o;
-    for (int i = 0; i < _nv; ++i) o.emplace_back(ptr[i], strnlen(ptr[i], w - 1));
-    return o;
+    detail::ExodusNames b{std::size_t(_nv)};
+    ex_get_variable_names(f.id, _t, _nv, b.ptr.data());
+    return b.strings();
   };
   const int nt = int(ex_inquire_int(f.id, EX_INQ_TIME));
   if (nt > 0) {
@@ -400,24 +410,9 @@ inline void write_exodus(const std::string& _path, const MeshData& _m) {
     std::vector<double> x(nn), y(nn), z(nn);
     for (int i = 0; i < nn; ++i) { x[i] = _m.points[i].x(); y[i] = _m.points[i].y(); z[i] = _m.points[i].z(); }
     detail::exodus_check(ex_put_coord(f.id, x.data(), y.data(), z.data()), _path, "coordinates");
-    // Names go to the library as char*[] into one contiguous block of fixed-width rows: some
-    // of its calls (element variable names in 6.02) read the rows as one array from names[0].
-    struct NameBlock {
-      std::vector<char> rows;
-      std::vector<char*> ptr;
-    };
-    auto name_buf = [](const std::vector<std::string>& _names) {
-      const std::size_t w = MAX_STR_LENGTH + 1;
-      NameBlock b;
-      b.rows.assign(std::max<std::size_t>(_names.size(), 1) * w, 0);
-      for (std::size_t i = 0; i < _names.size(); ++i)
-        std::copy_n(_names[i].begin(), std::min<std::size_t>(_names[i].size(), MAX_STR_LENGTH), b.rows.begin() + i * w);
-      for (std::size_t i = 0; i < _names.size(); ++i) b.ptr.push_back(b.rows.data() + i * w);
-      return b;
-    };
     auto put_names = [&](ex_entity_type _t, const std::vector<std::string>& _names) {
       if (_names.empty()) return;
-      auto b = name_buf(_names);
+      detail::ExodusNames b(_names);
       detail::exodus_check(ex_put_names(f.id, _t, b.ptr.data()), _path, "names");
     };
     std::vector<std::string> bnames;
@@ -437,34 +432,35 @@ inline void write_exodus(const std::string& _path, const MeshData& _m) {
       for (int p = 0; p < ne; ++p) map[p] = order[p] + 1;
       if (ne > 0) detail::exodus_check(ex_put_id_map(f.id, EX_ELEM_MAP, map.data()), _path, "element map");
     }
+    // set `_id` (1-based) of `_entries` (1-based ids), with `_sides` for a side set
+    auto put_set = [&](ex_entity_type _t, int _id, const std::vector<int>& _entries, const std::vector<int>* _sides,
+                       const char* _what) {
+      detail::exodus_check(ex_put_set_param(f.id, _t, _id, int64_t(_entries.size()), 0), _path, _what);
+      if (!_entries.empty())
+        detail::exodus_check(ex_put_set(f.id, _t, _id, _entries.data(), _sides ? _sides->data() : nullptr), _path, _what);
+    };
     std::vector<std::string> names;
     for (std::size_t s = 0; s < _m.node_sets.size(); ++s) {
-      const auto& ns = _m.node_sets[s];
       std::vector<int> a;
-      for (int v : ns.nodes) a.push_back(v + 1);
-      detail::exodus_check(ex_put_set_param(f.id, EX_NODE_SET, int(s) + 1, int64_t(a.size()), 0), _path, "node set");
-      if (!a.empty()) detail::exodus_check(ex_put_set(f.id, EX_NODE_SET, int(s) + 1, a.data(), nullptr), _path, "node set");
-      names.push_back(ns.name);
+      for (int v : _m.node_sets[s].nodes) a.push_back(v + 1);
+      put_set(EX_NODE_SET, int(s) + 1, a, nullptr, "node set");
+      names.push_back(_m.node_sets[s].name);
     }
     put_names(EX_NODE_SET, names);
     names.clear();
     for (std::size_t s = 0; s < _m.element_sets.size(); ++s) {
-      const auto& es = _m.element_sets[s];
       std::vector<int> a;
-      for (int c : es.cells) a.push_back(file_pos[c]);
-      detail::exodus_check(ex_put_set_param(f.id, EX_ELEM_SET, int(s) + 1, int64_t(a.size()), 0), _path, "element set");
-      if (!a.empty()) detail::exodus_check(ex_put_set(f.id, EX_ELEM_SET, int(s) + 1, a.data(), nullptr), _path, "element set");
-      names.push_back(es.name);
+      for (int c : _m.element_sets[s].cells) a.push_back(file_pos[c]);
+      put_set(EX_ELEM_SET, int(s) + 1, a, nullptr, "element set");
+      names.push_back(_m.element_sets[s].name);
     }
     put_names(EX_ELEM_SET, names);
     names.clear();
     for (std::size_t s = 0; s < _m.side_sets.size(); ++s) {
-      const auto& ss = _m.side_sets[s];
       std::vector<int> a, b;
-      for (const auto& sd : ss.sides) { a.push_back(file_pos[sd[0]]); b.push_back(detail::exodus_side_of_abaqus()[sd[1]]); }
-      detail::exodus_check(ex_put_set_param(f.id, EX_SIDE_SET, int(s) + 1, int64_t(a.size()), 0), _path, "side set");
-      if (!a.empty()) detail::exodus_check(ex_put_set(f.id, EX_SIDE_SET, int(s) + 1, a.data(), b.data()), _path, "side set");
-      names.push_back(ss.name);
+      for (const auto& sd : _m.side_sets[s].sides) { a.push_back(file_pos[sd[0]]); b.push_back(detail::exodus_side_of_abaqus()[sd[1]]); }
+      put_set(EX_SIDE_SET, int(s) + 1, a, &b, "side set");
+      names.push_back(_m.side_sets[s].name);
     }
     put_names(EX_SIDE_SET, names);
     // variables, one time step
@@ -486,15 +482,10 @@ inline void write_exodus(const std::string& _path, const MeshData& _m) {
       const double t0 = 0.0;
       detail::exodus_check(ex_put_time(f.id, 1, &t0), _path, "time");
     }
-    // (the library may read the names only when it defines the variables, at the first
-    // ex_put_var: their buffers live until the file is closed)
-    std::vector<NameBlock> var_name_bufs;
-    var_name_bufs.reserve(2);
     auto put_var_names = [&](ex_entity_type _t, const std::vector<std::string>& _names) {
       detail::exodus_check(ex_put_variable_param(f.id, _t, int(_names.size())), _path, "variables");
-      var_name_bufs.push_back(name_buf(_names));
-      for (std::size_t k = 0; k < _names.size(); ++k)
-        detail::exodus_check(ex_put_variable_name(f.id, _t, int(k) + 1, var_name_bufs.back().ptr[k]), _path, "variable names");
+      detail::ExodusNames b(_names);
+      detail::exodus_check(ex_put_variable_names(f.id, _t, int(_names.size()), b.ptr.data()), _path, "variable names");
     };
     if (!nodal.empty()) {
       put_var_names(EX_NODAL, nodal);
