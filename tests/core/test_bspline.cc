@@ -1,8 +1,8 @@
 // The interpolating B-spline of NAGES curves: interpolation, accuracy on a circle and a helix,
 // arc-length parametrisation, closest-point projection.
 #include <doctest/doctest.h>
-#include <hexcut/Cut/BSpline.hh>
-#include <hexcut/Cut/Curve.hh>
+#include <hexcut/Geometry/BSpline.hh>
+#include <hexcut/Geometry/Curve.hh>
 #include <cmath>
 
 using namespace hexcut;

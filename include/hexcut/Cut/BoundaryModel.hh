@@ -5,7 +5,7 @@
 /// kernel can search. Cutting must keep every untouched boundary node on it: nodes slide on
 /// their patch, along their sharp curve, or stay put at a corner.
 #include <hexcut/Core/HexMeshT.hh>
-#include <hexcut/Cut/Curve.hh>
+#include <hexcut/Geometry/Curve.hh>
 #include <hexcut/Tool/ToolMesh.hh>
 #include <cmath>
 #include <memory>

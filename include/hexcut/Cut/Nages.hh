@@ -9,9 +9,9 @@
 ///    and split wherever the tool patch or the mesh patch on either side changes (junctions);
 ///  - faces: the tool patches that reach inside the mesh, minus those lying on the mesh boundary.
 /// Every point records the mesh element it came from, for point matching.
-#include <hexcut/Cut/BSpline.hh>
+#include <hexcut/Geometry/BSpline.hh>
 #include <hexcut/Cut/BoundaryModel.hh>
-#include <hexcut/Cut/Curve.hh>
+#include <hexcut/Geometry/Curve.hh>
 #include <hexcut/Tool/FeatureGraph.hh>
 #include <algorithm>
 #include <array>

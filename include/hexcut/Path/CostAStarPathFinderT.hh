@@ -26,9 +26,9 @@ public:
 
   std::vector<int> find(const PathGraph& _g, const PathRequest& _r) const {
     const double L = _r.curve->length();
-    return detail::curve_astar(_g, _r, [&](int o, int nb, int e, double go, double so, const Vec3&, const Curve::Projection& pr) {
+    return detail::curve_astar(_g, _r, [&](int o, int nb, int, double x, double go, double so, const Vec3&, const Curve::Projection& pr) {
       const double len = (_g.pos[nb] - _g.pos[o]).norm();
-      return std::make_pair(go + std::abs(pr.s - so) + w_.lambda() * pr.dist * len / _r.h + _g.extra(e), std::abs(L - pr.s));
+      return std::make_pair(go + std::abs(pr.s - so) + w_.lambda() * pr.dist * len / _r.h + x, std::abs(L - pr.s));
     });
   }
 

@@ -3,6 +3,7 @@
 /// A plain alternative PathFinder: shortest path by edge length plus a penalty for the
 /// distance of each node from the curve. Shows how to swap the policy (see CutTraits.hh).
 #include <hexcut/Path/PathGraph.hh>
+#include <algorithm>
 #include <limits>
 #include <queue>
 
@@ -23,12 +24,11 @@ public:
       open.pop();
       if (dist > d[o]) continue;
       if (o == _r.to) break;
-      for (auto [nb, e] : _g.adj[o]) {
-        if (!_g.edge_allowed[e] || (nb != _r.to && !_g.usable(nb))) continue;
-        if (_g.turns_in_face(parent[o], o, nb)) continue;
-        double w = (_g.pos[nb] - _g.pos[o]).norm() + 2.0 * _r.curve->project(_g.pos[nb]).dist + _g.extra(e);
+      // the graph's rules (allowed edges, usable nodes, no turn inside a quad) are its own
+      _g.for_each_step(parent[o], o, _r.to, [&](int nb, int, double x) {
+        double w = (_g.pos[nb] - _g.pos[o]).norm() + 2.0 * _r.curve->project(_g.pos[nb]).dist + x;
         if (d[o] + w < d[nb]) { d[nb] = d[o] + w; parent[nb] = o; open.emplace(d[nb], nb); }
-      }
+      });
     }
     std::vector<int> path;
     if (_r.from != _r.to && parent[_r.to] < 0) return path;
