@@ -33,6 +33,11 @@ if(HEXCUT_SANITIZE)
   add_link_options(-fsanitize=${HEXCUT_SANITIZE})
 endif()
 
+# -DHEXCUT_WITH_CGAL=OFF (or -DCMAKE_DISABLE_FIND_PACKAGE_CGAL=ON) builds the core only: no CGAL
+# lookup, no hexcut::cgal, and what needs it (the kernel tests, the example programs, the cutting
+# benchmarks, the command-line checks) is skipped.
+option(HEXCUT_WITH_CGAL "Build hexcut::cgal (the CGAL kernel) and the programs that use it" ON)
+
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(hexcut_dependencies)
 
@@ -55,13 +60,17 @@ endif()
 target_compile_definitions(hexcut INTERFACE _USE_MATH_DEFINES)
 
 # --- hexcut::cgal: the CGAL intersection kernel (only headers under Kernel/Cgal include CGAL) ---
-add_library(hexcut_cgal INTERFACE)
-add_library(hexcut::cgal ALIAS hexcut_cgal)
-# (CGAL 5's config makes CGAL::CGAL an ALIAS of its imported target CGAL, so the exported
-# link reads "CGAL"; the installed config runs find_dependency(CGAL), which defines it.)
-target_link_libraries(hexcut_cgal INTERFACE hexcut CGAL::CGAL)
-target_compile_definitions(hexcut_cgal INTERFACE CGAL_DISABLE_ROUNDING_MATH_CHECK)
-set_target_properties(hexcut_cgal PROPERTIES EXPORT_NAME cgal)
+if(HEXCUT_WITH_CGAL)
+  add_library(hexcut_cgal INTERFACE)
+  add_library(hexcut::cgal ALIAS hexcut_cgal)
+  # (CGAL 5's config makes CGAL::CGAL an ALIAS of its imported target CGAL, so the exported
+  # link reads "CGAL"; the installed config runs find_dependency(CGAL), which defines it.)
+  target_link_libraries(hexcut_cgal INTERFACE hexcut CGAL::CGAL)
+  target_compile_definitions(hexcut_cgal INTERFACE CGAL_DISABLE_ROUNDING_MATH_CHECK)
+  set_target_properties(hexcut_cgal PROPERTIES EXPORT_NAME cgal)
+else()
+  message(STATUS "hexcut: HEXCUT_WITH_CGAL is OFF: core only, hexcut::cgal and its users are skipped")
+endif()
 
 # --- hexcut_exodus: Exodus II support for the CLI and the tests (build tree only) ---------------
 add_library(hexcut_exodus INTERFACE)

@@ -2,9 +2,22 @@
 # hexcut_openmesh (see hexcut_openmesh_shim.cmake). The installed package repeats this with
 # find_dependency() in hexcutConfig.cmake.
 # OpenMesh is looked up before CGAL: CGAL prepends its own FindOpenMesh module to the module path.
+# CGAL is needed only with HEXCUT_WITH_CGAL (the default): the core is Eigen + OpenMesh.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenMesh REQUIRED)
-find_package(CGAL REQUIRED)
+# CGAL only for hexcut::cgal (HEXCUT_WITH_CGAL, CMakeLists.txt). CMAKE_DISABLE_FIND_PACKAGE_CGAL
+# turns it off too (a normal variable: the cached option keeps what the user set).
+if(HEXCUT_WITH_CGAL AND CMAKE_DISABLE_FIND_PACKAGE_CGAL)
+  message(STATUS "hexcut: CMAKE_DISABLE_FIND_PACKAGE_CGAL is set: building as HEXCUT_WITH_CGAL=OFF")
+  set(HEXCUT_WITH_CGAL OFF)
+endif()
+if(HEXCUT_WITH_CGAL)
+  find_package(CGAL)
+  if(NOT CGAL_FOUND)
+    message(FATAL_ERROR "hexcut: CGAL not found (set CGAL_DIR), or configure with "
+                        "-DHEXCUT_WITH_CGAL=OFF to build the core only")
+  endif()
+endif()
 
 include(hexcut_openmesh_shim)
 hexcut_openmesh_shim(hexcut_openmesh)

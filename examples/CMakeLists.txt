@@ -1,6 +1,11 @@
 # Every example is a target, built and run in CI. examples/foo_bar.cc becomes the program
 # foo-bar in build/examples/. hexcut.cc gives the target hexcut-cli (the name hexcut belongs to
 # the library target) whose program is still called hexcut.
+# Every example cuts with the default (CGAL) kernel (hexcut/hexcut.hh): none without CGAL.
+if(NOT HEXCUT_WITH_CGAL)
+  message(STATUS "hexcut: no CGAL: the example programs (examples/) are skipped")
+  return()
+endif()
 set(HEXCUT_TOOLS hexcut hexcut-info)  # installed with the package (bin/)
 function(hexcut_add_example name)
   set(target ${name})

@@ -17,12 +17,16 @@ doctest_discover_tests(hexcut_core_tests)
 
 # (hexcut::cgal links hexcut::hexcut, which brings TBB::tbb and HEXCUT_WITH_TBB when oneTBB is on:
 # kernel/test_determinism.cc then cuts under 1, 2 and 4 threads, else once, serially.)
-add_executable(hexcut_kernel_tests main.cc ${HEXCUT_KERNEL_TESTS})
-target_link_libraries(hexcut_kernel_tests PRIVATE hexcut::cgal doctest::doctest)
-target_compile_definitions(hexcut_kernel_tests PRIVATE
-  HEXCUT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
-  HEXCUT_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
-doctest_discover_tests(hexcut_kernel_tests)
+if(HEXCUT_WITH_CGAL)
+  add_executable(hexcut_kernel_tests main.cc ${HEXCUT_KERNEL_TESTS})
+  target_link_libraries(hexcut_kernel_tests PRIVATE hexcut::cgal doctest::doctest)
+  target_compile_definitions(hexcut_kernel_tests PRIVATE
+    HEXCUT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    HEXCUT_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+  doctest_discover_tests(hexcut_kernel_tests)
+else()
+  message(STATUS "hexcut: no CGAL: the kernel tests (hexcut_kernel_tests) are skipped")
+endif()
 
 # Packaging: cmake --install into a temp prefix, then build and run tests/consumer against it.
 # Runs the whole install, so it needs the build to be complete (ctest after cmake --build).
@@ -35,13 +39,35 @@ add_test(NAME hexcut_install_consumer
     -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
     -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
     -DCONFIG=$<CONFIG>
+    -DWITH_CGAL=${HEXCUT_WITH_CGAL}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer_test.cmake)
 set_tests_properties(hexcut_install_consumer PROPERTIES TIMEOUT 900 LABELS packaging)
 
+# Packaging: a core-only build needs no CGAL. Configures this source tree afresh with CGAL
+# disabled, installs it (header-only: nothing to compile) and builds and runs the core consumer
+# against that package, which must not look for CGAL. One small program: well under a minute.
+add_test(NAME hexcut_core_only_build
+  COMMAND ${CMAKE_COMMAND}
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/core_only
+    -DGENERATOR=${CMAKE_GENERATOR}
+    -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+    -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+    -DCONFIG=$<CONFIG>
+    -DBUILD_EXAMPLES=${HEXCUT_BUILD_EXAMPLES}
+    -DBUILD_BENCHMARKS=${HEXCUT_BUILD_BENCHMARKS}
+    -DCONSUMER_SCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/consumer_test.cmake
+    -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/core_only_test.cmake)
+set_tests_properties(hexcut_core_only_build PROPERTIES TIMEOUT 600 LABELS packaging)
+
 # --- Command-line checks of the built programs (tests/cli/, scripts/) ---------------------------
-# They run build/examples/hexcut and hexcut-info, so they need HEXCUT_BUILD_EXAMPLES. Exit code 77
-# means "skipped" (no evaluator / no cases at test time).
-if(HEXCUT_BUILD_EXAMPLES)
+# They run build/examples/hexcut and hexcut-info, so they need HEXCUT_BUILD_EXAMPLES (and CGAL,
+# which the programs cut with). Exit code 77 means "skipped" (no evaluator / no cases at test time).
+if(HEXCUT_BUILD_EXAMPLES AND NOT HEXCUT_WITH_CGAL)
+  message(STATUS "hexcut: no CGAL: the command-line checks (tests/cli) are skipped")
+endif()
+if(HEXCUT_BUILD_EXAMPLES AND HEXCUT_WITH_CGAL)
   find_program(HEXCUT_BASH bash REQUIRED)
   find_program(HEXCUT_PYTHON3 python3 REQUIRED)
   set(HEXCUT_SHARED_PATH ${PROJECT_SOURCE_DIR}/../shared CACHE PATH

@@ -1,7 +1,9 @@
 # cmake -P script run by ctest (test hexcut_install_consumer): installs the hexcut build tree
 # into a fresh prefix, then configures, builds and runs tests/consumer against that prefix.
 # Inputs (-D): HEXCUT_BINARY_DIR, CONSUMER_SOURCE_DIR, WORK_DIR, GENERATOR, CXX_COMPILER,
-#              [LAUNCHER], [CONFIG]
+#              [LAUNCHER], [CONFIG], [WITH_CGAL] (default ON; OFF: the package was built with
+#              HEXCUT_WITH_CGAL=OFF, so only the core consumer is built, with CGAL lookups
+#              disabled, and the package must export no hexcut::cgal)
 foreach(v HEXCUT_BINARY_DIR CONSUMER_SOURCE_DIR WORK_DIR GENERATOR CXX_COMPILER)
   if(NOT DEFINED ${v})
     message(FATAL_ERROR "consumer_test.cmake: -D${v}=... missing")
@@ -9,6 +11,9 @@ foreach(v HEXCUT_BINARY_DIR CONSUMER_SOURCE_DIR WORK_DIR GENERATOR CXX_COMPILER)
 endforeach()
 if(NOT CONFIG)
   set(CONFIG Release)
+endif()
+if(NOT DEFINED WITH_CGAL)
+  set(WITH_CGAL ON)
 endif()
 set(prefix ${WORK_DIR}/prefix)
 set(build ${WORK_DIR}/build)
@@ -28,6 +33,23 @@ set(extra)
 if(LAUNCHER)
   list(APPEND extra -DCMAKE_CXX_COMPILER_LAUNCHER=${LAUNCHER})
 endif()
+set(exes hexcut_consumer hexcut_consumer_cgal)
+if(NOT WITH_CGAL)
+  # a core-only package: nothing in it may name hexcut::cgal, and the consumer configures with
+  # every CGAL lookup disabled (so a config that still looked for CGAL would fail here)
+  file(GLOB targets_files ${prefix}/*/cmake/hexcut/hexcutTargets.cmake ${prefix}/*/*/cmake/hexcut/hexcutTargets.cmake)
+  if(NOT targets_files)
+    message(FATAL_ERROR "[consumer] no hexcutTargets.cmake under ${prefix}")
+  endif()
+  foreach(f ${targets_files})
+    file(STRINGS ${f} cgal_lines REGEX "hexcut::cgal")
+    if(cgal_lines)
+      message(FATAL_ERROR "[consumer] core-only package exports hexcut::cgal (${f})")
+    endif()
+  endforeach()
+  list(APPEND extra -DHEXCUT_CONSUMER_CGAL=OFF -DCMAKE_DISABLE_FIND_PACKAGE_CGAL=ON --no-warn-unused-cli)
+  set(exes hexcut_consumer)
+endif()
 step(configure ${CMAKE_COMMAND} -S ${CONSUMER_SOURCE_DIR} -B ${build} -G ${GENERATOR}
      -DCMAKE_BUILD_TYPE=${CONFIG} -DCMAKE_CXX_COMPILER=${CXX_COMPILER}
      -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF ${extra})
@@ -39,7 +61,7 @@ if(NOT at EQUAL 0)
   message(FATAL_ERROR "[consumer] hexcut found at '${dir}', not under ${prefix}")
 endif()
 step(build ${CMAKE_COMMAND} --build ${build} --config ${CONFIG} -j 2)
-foreach(exe hexcut_consumer hexcut_consumer_cgal)
+foreach(exe ${exes})
   set(path ${build}/${exe})
   if(NOT EXISTS ${path})
     set(path ${build}/${CONFIG}/${exe})
