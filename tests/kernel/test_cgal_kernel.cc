@@ -106,7 +106,7 @@ TEST_CASE("cgal kernel: closest points on the cube") {
 TEST_CASE("cgal kernel: closest_on_patch") {
   ToolMesh m = to_mesh(make_cube());
   CgalKernel k(m);
-  CHECK_THROWS_AS(k.closest_on_patch(Vec3(0, 0, 0), 0), std::out_of_range);
+  CHECK_THROWS_AS(k.closest_on_patch(Vec3(0, 0, 0), 0), hexcut::Error);
   FeatureGraph g = build_feature_graph(m);
   REQUIRE(g.n_patches == 6);
   k.set_patches(g.face_patch, g.n_patches);
@@ -128,7 +128,7 @@ TEST_CASE("cgal kernel: closest_on_patch") {
   // every patch, twice (second call uses the cached tree)
   for (int i = 0; i < 2; ++i)
     for (int pch = 0; pch < 6; ++pch) CHECK(k.closest_on_patch(Vec3(0.5, 0.5, 0.5), pch).sq_dist == doctest::Approx(0.25));
-  CHECK_THROWS_AS(k.closest_on_patch(p, 6), std::out_of_range);
+  CHECK_THROWS_AS(k.closest_on_patch(p, 6), hexcut::Error);
   CHECK_THROWS_AS(k.set_patches(std::vector<int>(3, 0), 1), hexcut::Error);
 }
 

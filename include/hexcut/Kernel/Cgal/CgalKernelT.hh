@@ -88,7 +88,7 @@ public:
   /// patch is built on first use.
   void set_patches(const std::vector<int>& _face_patch, int _n_patches);
   int n_patches() const { return int(patch_faces_.size()); }
-  /// Closest point among the faces of one patch. Throws std::out_of_range for a bad patch id.
+  /// Closest point among the faces of one patch. Throws hexcut::Error for a bad patch id.
   Closest closest_on_patch(const Vec3& _p, int _patch) const;
   /// The same with a hint on that patch (see closest(p, hint)).
   Closest closest_on_patch(const Vec3& _p, int _patch, const Closest& _hint) const;

@@ -138,7 +138,7 @@ template <class ToolMeshT>
 typename CgalKernelT<ToolMeshT>::Closest CgalKernelT<ToolMeshT>::closest_on_patch(const Vec3& _p, int _patch,
                                                                                   const Closest& _hint) const {
   if (_patch < 0 || _patch >= n_patches())
-    throw std::out_of_range("CgalKernelT::closest_on_patch: patch " + std::to_string(_patch) + " of " +
+    throw Error("CgalKernelT::closest_on_patch: patch " + std::to_string(_patch) + " of " +
                             std::to_string(n_patches()) + " (call set_patches first)");
   if (patch_faces_[_patch].empty())
     return Closest{_p, -1, std::numeric_limits<double>::infinity()};
