@@ -94,7 +94,7 @@ if(DOXYGEN_FOUND)
   set(DOXYGEN_GENERATE_LATEX NO)
   set(DOXYGEN_WARN_IF_UNDOCUMENTED NO)
   set(DOXYGEN_QUIET YES)
-  doxygen_add_docs(docs ${CMAKE_CURRENT_SOURCE_DIR}/include/hexcut ${CMAKE_CURRENT_SOURCE_DIR}/README.md
+  doxygen_add_docs(docs ${CMAKE_CURRENT_SOURCE_DIR}/include/hexcut ${CMAKE_CURRENT_SOURCE_DIR}/docs/Concepts ${CMAKE_CURRENT_SOURCE_DIR}/README.md
                    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR} COMMENT "hexcut API documentation")
 endif()
 

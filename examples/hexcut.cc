@@ -7,7 +7,7 @@
 // --min-sj; 2 bad input, usage or paths, or a failed write (one
 // line on stderr, no file replaced); 3 no valid mesh could be reached (one line naming where; no output file unless
 // --keep-invalid, which writes it with the bad hexes flagged in the cell array hexcut_invalid).
-#include <hexcut/Cut/WriteNages.hh>
+#include <hexcut/Cut/internal/WriteNages.hh>
 #include <hexcut/IO/WriteVTK.hh>
 #include <hexcut/hexcut.hh>
 #include <cmath>

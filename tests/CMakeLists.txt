@@ -15,6 +15,25 @@ target_compile_definitions(hexcut_core_tests PRIVATE
   HEXCUT_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 doctest_discover_tests(hexcut_core_tests)
 
+# Compile-fail checks of the policy concepts: each target breaks one policy of a good traits
+# bundle (tests/compile_fail/bad_policies.cc); building it must stop with the static_assert that
+# names the missing member. Not part of the build; each test builds its target and matches the
+# message (core only: the bundle uses the Eigen kernel).
+set(_hexcut_bad_QUALITY "QualityMetric: needs `static constexpr double acceptable\\(\\)`")
+set(_hexcut_bad_KERNEL "IntersectionKernel: needs `Closest closest_on_patch\\(const Vec3&, int\\) const`")
+set(_hexcut_bad_WEIGHTS "Weights: needs `double a\\(\\) const`")
+set(_hexcut_bad_PATHFINDER "PathFinder: needs `std::vector<int> find\\(const PathGraph&, const PathRequest&\\) const`")
+foreach(_bad QUALITY KERNEL WEIGHTS PATHFINDER)
+  string(TOLOWER ${_bad} _name)
+  add_executable(hexcut_bad_${_name} EXCLUDE_FROM_ALL compile_fail/bad_policies.cc)
+  target_link_libraries(hexcut_bad_${_name} PRIVATE hexcut::hexcut)
+  target_compile_definitions(hexcut_bad_${_name} PRIVATE HEXCUT_BAD_${_bad})
+  add_test(NAME hexcut_compile_fail_${_name}
+    COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target hexcut_bad_${_name} --config $<CONFIG>)
+  set_tests_properties(hexcut_compile_fail_${_name} PROPERTIES
+    PASS_REGULAR_EXPRESSION "${_hexcut_bad_${_bad}}" TIMEOUT 300 LABELS compile_fail)
+endforeach()
+
 # (hexcut::cgal links hexcut::hexcut, which brings TBB::tbb and HEXCUT_WITH_TBB when oneTBB is on:
 # kernel/test_determinism.cc then cuts under 1, 2 and 4 threads, else once, serially.)
 if(HEXCUT_WITH_CGAL)

@@ -86,7 +86,7 @@ TEST_CASE("constants: the inner node at a running-out chamfer may leave the shar
   bool loosened = false;
   for (const auto& e : without.report.relaxed) loosened = loosened || e.step == "loosen";
   CHECK(loosened);
-  o.relax.acceptable_sj = 0.0;  // no hex counts as poor: only inverted ones are relaxed
+  o.relax.acceptable = 0.0;  // no hex counts as poor: only inverted ones are relaxed
   Cut bare = cut(d, tool, o);
   CHECK(bare.quality.min < 0.1);
   CHECK(without.quality.min > bare.quality.min + 0.1);

@@ -23,7 +23,13 @@
 
 namespace hexcut {
 
-/// Mesh traits: what the mesh stores per node. Derive and override one member at a time.
+/// Mesh traits. Honestly: there is one concrete mesh, HexMesh, with double-precision Eigen
+/// points (Vec3) and int handles, and the traits carry no choice of Scalar, Point or Index.
+/// Every stage computes in double, in a frame whose scaling and shift are exact in double
+/// (HexCutterT.hh), and the CGAL kernel's exact predicates read those doubles; a float or
+/// custom point type would silently lose the exactness the cut is built on, and a different
+/// index type buys nothing at the sizes a cut handles. The parameter stays so that HexMeshT
+/// keeps OpenMesh's shape; a traits type that names another Point is refused (static_assert).
 struct DefaultHexMeshTraits {
   using Point = Vec3;
 };
@@ -72,8 +78,11 @@ private:
 
 template <class Traits = DefaultHexMeshTraits>
 class HexMeshT {
+  static_assert(std::is_same_v<typename Traits::Point, Vec3>,
+                "HexMeshT: points are hexcut::Vec3 (Eigen::Vector3d); hexcut has one concrete mesh type (see DefaultHexMeshTraits)");
+
 public:
-  using Point = typename Traits::Point;
+  using Point = Vec3;
   using CellVertices = std::array<VertexHandle, 8>;
   using FaceVertices = std::array<VertexHandle, 4>;
 

@@ -13,7 +13,7 @@
 /// PathFinder and FaceMatcher are templates of the weights, so overriding Weights alone
 /// re-weights both. This header has no kernel: DefaultCutTraits (Kernel/Cgal/DefaultCutTraits.hh)
 /// adds the CGAL one, so code that brings its own kernel never compiles CGAL.
-#include <hexcut/Cut/FaceMatching.hh>
+#include <hexcut/Cut/internal/FaceMatching.hh>
 #include <hexcut/Path/AStarPathFinderT.hh>
 #include <hexcut/Path/CostAStarPathFinderT.hh>
 #include <hexcut/Path/DijkstraPathFinder.hh>

@@ -106,10 +106,18 @@ inline double sj_reduce(const double (&v)[9]) {
 
 /// Quality metric policy: Verdict / VTK hex scaled Jacobian, in [-1, 1] (1 = perfect box),
 /// or +1e30 for an element with a zero-length edge (see the file comment).
+/// A model of the QualityMetric concept (doc/Concepts/QualityMetric.hh): higher is better,
+/// best 1, acceptable from 0.2 (the evaluator's and the paper's line between bad and usable
+/// hexes), so its score (QualityMetric.hh) is the value itself.
 struct ScaledJacobian {
   static constexpr const char* name = "scaled_jacobian";
   /// What Verdict returns for an element with a (numerically) zero-length edge.
   static constexpr double degenerate_value = detail::sj_dbl_max;
+  static constexpr bool higher_is_better = true;
+  static constexpr double best() { return 1.0; }
+  static constexpr double acceptable() { return 0.2; }
+  /// Verdict's sentinel for a zero-length edge (NaN is not degenerate: it never wins a `<`).
+  static constexpr bool is_degenerate(double _q) { return _q > 1e29; }
 
   /// Any 8 points indexable as p[i][k] (std::array<Vec3,8>, double[8][3], OpenMesh points...).
   template <class Points>

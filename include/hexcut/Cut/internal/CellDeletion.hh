@@ -8,7 +8,6 @@
 #include <hexcut/Core/HexMeshT.hh>
 #include <hexcut/Core/Parallel.hh>
 #include <algorithm>
-#include <chrono>
 #include <type_traits>
 
 namespace hexcut {
@@ -18,7 +17,6 @@ struct CellDeletionResult {
   std::size_t n_inside = 0;           ///< centroids inside the tool
   std::size_t n_restored = 0;         ///< inside hexes kept to keep the boundary manifold
   std::size_t n_thin = 0;             ///< hexes kept because they hold a thin wall
-  double seconds = 0.0;
 };
 
 namespace detail {
@@ -76,7 +74,6 @@ int star_components(const Mesh& _m, VertexHandle _v, Pred _pred, std::vector<Cel
 /// its nodes within `_depth` of the wall, and the node rule would cut the wall through.
 template <class Mesh, class Thin>
 CellDeletionResult classify_cells(const Mesh& _m, const std::vector<double>& _node_depth, double _depth, Thin&& _thin) {
-  auto t0 = std::chrono::steady_clock::now();
   CellDeletionResult R;
   R.remove.assign(_m.n_cells_storage(), 0);
   std::vector<CellHandle> marked;
@@ -124,7 +121,6 @@ CellDeletionResult classify_cells(const Mesh& _m, const std::vector<double>& _no
       }
     }
   }
-  R.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return R;
 }
 

@@ -12,8 +12,8 @@
 /// boundary, the quad that had three nodes on the curve is now ringed by new quads, each with
 /// at most one edge on the curve, and its own nodes sit inside its patch, free to make it
 /// convex. The curve keeps its nodes: nothing is given up.
-#include <hexcut/Cut/BoundaryModel.hh>
-#include <hexcut/Cut/Nages.hh>
+#include <hexcut/Cut/internal/BoundaryModel.hh>
+#include <hexcut/Cut/internal/Nages.hh>
 #include <algorithm>
 
 namespace hexcut {
@@ -26,18 +26,19 @@ struct CornerPillowResult {
   std::vector<int> vmap;        ///< old -> new vertex index after the compaction (empty: nothing done)
 };
 
-/// `_c`, `_active`: per vertex constraint and "may move" flag; both are extended for the new
-/// nodes and remapped by the compaction. `_project(constraint, p)` puts a point on what its
+/// `_hc`, `_ha`: the vertex properties holding each node's constraint and "may move" flag; as
+/// properties they grow with the new nodes and follow the compaction. `_project(constraint, p)` puts a point on what its
 /// constraint binds it to. `_patch_at(p)`: the tool patch nearest to p.
 namespace detail {
-/// Pillows the shrink set `_S` (see the file comment); compacts the mesh and remaps `_c` and
-/// `_active`. Returns the vertex map of the compaction.
+/// Pillows the shrink set `_S` (see the file comment) and compacts the mesh. Returns the
+/// vertex map of the compaction.
 template <class Mesh, class Project, class PatchAt>
-std::vector<int> pillow_shrink_set(Mesh& _m, const std::vector<CellHandle>& S, std::vector<NodeConstraint>& _c,
-                                   std::vector<unsigned char>& _active, Project&& _project, PatchAt&& _patch_at,
+std::vector<int> pillow_shrink_set(Mesh& _m, const std::vector<CellHandle>& S, VertexPropertyT<NodeConstraint> _hc,
+                                   VertexPropertyT<unsigned char> _ha, Project&& _project, PatchAt&& _patch_at,
                                    double _shrink, CornerPillowResult& R) {
   constexpr auto LF = Mesh::hex_faces();
   const std::size_t nv0 = _m.n_vertices();
+  const std::vector<NodeConstraint>& _c = _m.property(_hc);  // read before nodes are added
   std::vector<unsigned char> in_s(_m.n_cells_storage(), 0);
   for (CellHandle c : S) in_s[c.idx()] = 1;
 
@@ -136,9 +137,9 @@ std::vector<int> pillow_shrink_set(Mesh& _m, const std::vector<CellHandle>& S, s
     VertexHandle h = _m.add_vertex(p);
     _m.copy_properties(t.of, h);
     t.handle = h.idx();
-    _c.push_back(t.on);
-    _active.push_back(1);
-    _active[t.of.idx()] = 1;
+    _m.property(_hc, h) = t.on;
+    _m.property(_ha, h) = 1;
+    _m.property(_ha, t.of) = 1;
     ++R.n_new_nodes;
   }
   auto tw = [&](CellHandle s, int corner) {
@@ -176,21 +177,16 @@ std::vector<int> pillow_shrink_set(Mesh& _m, const std::vector<CellHandle>& S, s
     _m.delete_cell(s);
   }
   R.vmap = _m.garbage_collection();
-  std::vector<NodeConstraint> c(_m.n_vertices());
-  std::vector<unsigned char> a(_m.n_vertices(), 0);
-  for (std::size_t v = 0; v < R.vmap.size(); ++v)
-    if (R.vmap[v] >= 0) { c[R.vmap[v]] = _c[v]; a[R.vmap[v]] = _active[v]; }
-  _c.swap(c);
-  _active.swap(a);
   return R.vmap;
 }
 }  // namespace detail
 
 template <class Mesh, class Project, class PatchAt>
-CornerPillowResult pillow_curve_corners(Mesh& _m, const Nages& _N, std::vector<NodeConstraint>& _c,
-                                        std::vector<unsigned char>& _active, Project&& _project, PatchAt&& _patch_at,
+CornerPillowResult pillow_curve_corners(Mesh& _m, const Nages& _N, VertexPropertyT<NodeConstraint> _hc,
+                                        VertexPropertyT<unsigned char> _ha, Project&& _project, PatchAt&& _patch_at,
                                         double _shrink = 0.3) {
   CornerPillowResult R;
+  const std::vector<NodeConstraint>& _c = _m.property(_hc);  // (the mesh is not changed until the shrink sets)
   constexpr auto LF = Mesh::hex_faces();
   const std::size_t nv0 = _m.n_vertices();
   // the curves a node lies on: its own, or every curve ending at its NAGES point
@@ -260,7 +256,7 @@ CornerPillowResult pillow_curve_corners(Mesh& _m, const Nages& _N, std::vector<N
     for (CellHandle c : _m.cells()) if (_m.property(group)[c.idx()] == sf) part.push_back(c);
     if (part.empty()) continue;
     for (CellHandle c : part) _m.property(group)[c.idx()] = -1;  // the new cells inherit the mark
-    auto vm = detail::pillow_shrink_set(_m, part, _c, _active, _project, _patch_at, _shrink, R);
+    auto vm = detail::pillow_shrink_set(_m, part, _hc, _ha, _project, _patch_at, _shrink, R);
     for (int& v : vmap_all) if (v >= 0) v = vm[v];
   }
   _m.remove_property(group);

@@ -4,7 +4,7 @@
 /// hex, and input boundary faces of kept hexes whose centre lies inside the tool (a shallow cut,
 /// like a chamfer, that deletes no hex). Each quad is oriented outward from its kept hex. The
 /// rim is where Q meets the untouched boundary: those nodes end on the intersection lines.
-#include <hexcut/Cut/BoundaryModel.hh>
+#include <hexcut/Cut/internal/BoundaryModel.hh>
 #include <unordered_map>
 
 namespace hexcut {

@@ -5,10 +5,9 @@
 /// surface; tool feature edges (ge) across it. A node belongs to one curve only, except the
 /// end nodes shared at junctions. Path nodes are spread along the curve by arc length in the
 /// proportions of the original path, so they keep their spacing.
-#include <hexcut/Cut/Matching.hh>
+#include <hexcut/Cut/internal/Matching.hh>
 #include <hexcut/Path/PathGraph.hh>
 #include <algorithm>
-#include <chrono>
 
 namespace hexcut {
 
@@ -240,7 +239,6 @@ template <class Mesh, class PathFinder, class PatchNormal>
 void match_edges(const Mesh& _m, const BoundaryModelT<Mesh>& _bm, const Nages& _N, const CutSurface& _Q,
                  const PathFinder& _finder, PatchNormal&& _patch_normal, MatchState& _S,
                  const EdgeMatchOptions& _o = {}) {
-  auto t0 = std::chrono::steady_clock::now();
   std::vector<int> order(_N.edges.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = int(i);
   const MatchState start = _S;
@@ -264,7 +262,6 @@ void match_edges(const Mesh& _m, const BoundaryModelT<Mesh>& _bm, const Nages& _
   }
   best.edge_rounds = std::size_t(rounds);
   _S = std::move(best);
-  _S.seconds_edges = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 }  // namespace hexcut

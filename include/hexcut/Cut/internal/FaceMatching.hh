@@ -7,9 +7,8 @@
 ///
 /// FaceMatcher concept: `void match(const Mesh&, const CutSurface&, const Nages&, const Kernel&,
 /// const std::vector<int>& tool_face_patch, FaceNormal tool_face_normal, double h, MatchState&) const`.
-#include <hexcut/Cut/Matching.hh>
+#include <hexcut/Cut/internal/Matching.hh>
 #include <hexcut/Weights/Weights.hh>
-#include <chrono>
 #include <map>
 #include <queue>
 
@@ -26,7 +25,6 @@ public:
   template <class Mesh, class Kernel, class FaceNormal>
   void match(const Mesh& _m, const CutSurface& _Q, const Nages& _N, const Kernel& _K,
              const std::vector<int>& _tool_face_patch, FaceNormal&& _tool_face_normal, double _h, MatchState& _S) const {
-    auto t0 = std::chrono::steady_clock::now();
     // edges on a matched curve separate regions
     std::vector<unsigned char> cut(_Q.edges.size(), 0);
     for (std::size_t e = 0; e < _Q.edges.size(); ++e) {
@@ -154,7 +152,6 @@ public:
       }
       if (max_move < 1e-3 * _h) break;  // settled
     }
-    _S.seconds_faces = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
 
 private:

@@ -10,12 +10,11 @@
 ///  - faces: the tool patches that reach inside the mesh, minus those lying on the mesh boundary.
 /// Every point records the mesh element it came from, for point matching.
 #include <hexcut/Geometry/BSpline.hh>
-#include <hexcut/Cut/BoundaryModel.hh>
+#include <hexcut/Cut/internal/BoundaryModel.hh>
 #include <hexcut/Geometry/Curve.hh>
 #include <hexcut/Tool/FeatureGraph.hh>
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <map>
 #include <tuple>
@@ -63,7 +62,6 @@ struct Nages {
   std::size_t gaps_closed = 0;        ///< dangling intersection-line ends joined
   std::size_t spurs_pruned = 0;       ///< short dangling pieces removed from intersection lines
   std::size_t points_merged = 0;      ///< points found twice for one place (merge_near_points)
-  double seconds = 0.0;
   std::size_t count(NagesKind k) const {
     std::size_t n = 0;
     for (auto& p : points) n += p.kind == k;
@@ -265,7 +263,6 @@ template <class Mesh, class ToolKernel, class MeshKernel>
 Nages compute_nages(const Mesh& _m, const BoundaryModelT<Mesh>& _bm, const ToolMesh& _tool, const FeatureGraph& _fg,
                     const ToolKernel& _tool_kernel, const MeshKernel& _mesh_kernel, double _gap_close = 0.5,
                     double _point_merge = 0.05) {
-  auto t0 = std::chrono::steady_clock::now();
   Nages N;
   const double h = _bm.h;
   const double tol = 1e-7 * h;
@@ -546,7 +543,6 @@ Nages compute_nages(const Mesh& _m, const BoundaryModelT<Mesh>& _bm, const ToolM
     for (const auto& q : e.curve.points()) dev = std::max(dev, e.spline.project(q).dist);
     e.spline_deviation = dev;
   }
-  N.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return N;
 }
 

@@ -6,10 +6,9 @@
 /// moves half way toward the centroid of its kept hexes, so no kept hex has two faces on the
 /// new boundary (no doublets) and every new boundary node has an inner node free to move.
 /// Rim twins stay on the input boundary (their patch or sharp curve).
-#include <hexcut/Cut/CellDeletion.hh>
-#include <hexcut/Cut/EdgeRings.hh>
-#include <hexcut/Cut/Matching.hh>
-#include <chrono>
+#include <hexcut/Cut/internal/CellDeletion.hh>
+#include <hexcut/Cut/internal/EdgeRings.hh>
+#include <hexcut/Cut/internal/Matching.hh>
 
 namespace hexcut {
 
@@ -19,7 +18,6 @@ struct PillowResult {
   std::size_t n_new_hexes = 0, n_new_nodes = 0;
   std::vector<NodeConstraint> constraint;  ///< per vertex of the pillowed mesh
   std::vector<unsigned char> active;       ///< per vertex: may move in smoothing
-  double seconds = 0.0;
 };
 
 namespace detail {
@@ -55,7 +53,6 @@ template <class Mesh, class BKernel, class Narrow>
 PillowResult pillow(Mesh& _m, const BoundaryModelT<Mesh>& _bm, const BKernel& _bk, const CutSurface& _Q,
                     const MatchState& _S, const std::vector<unsigned char>& _remove, PillowMode _mode, int _rings,
                     Narrow&& _narrow_junction) {
-  auto t0 = std::chrono::steady_clock::now();
   PillowResult R;
   const std::size_t nv0 = _m.n_vertices();
   R.constraint.assign(nv0, NodeConstraint{});
@@ -87,7 +84,6 @@ PillowResult pillow(Mesh& _m, const BoundaryModelT<Mesh>& _bm, const BKernel& _b
       _m.set_point(_Q.nodes[n], _S.target[n]);
       R.constraint[_Q.nodes[n].idx()] = _S.constraint[n];
     }
-    R.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return R;
   }
   // exact room for the layer: a vector growing by doubling would hold 3x the cells for a moment
@@ -120,7 +116,6 @@ PillowResult pillow(Mesh& _m, const BoundaryModelT<Mesh>& _bm, const BKernel& _b
   }
   R.n_new_hexes = _Q.quads.size();
   R.n_new_nodes = _Q.nodes.size();
-  R.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return R;
 }
 

@@ -5,9 +5,8 @@
 /// sharp edge, only rim nodes on that sharp curve), inner Q nodes for tool corners. Among them
 /// the paper picks the node whose worst adjacent scaled Jacobian after the move is best (hexes
 /// to be deleted do not count); distance breaks ties. A node serves one point only.
-#include <hexcut/Cut/Matching.hh>
-#include <hexcut/Quality/ScaledJacobian.hh>
-#include <chrono>
+#include <hexcut/Cut/internal/Matching.hh>
+#include <hexcut/Quality/QualityMetric.hh>
 #include <cstdio>
 #include <cstdlib>
 
@@ -26,15 +25,15 @@ struct PointMatchOptions {
 };
 
 namespace detail {
-template <class Mesh>
-double worst_sj_if_moved(Mesh& _m, VertexHandle _v, const Vec3& _to, const std::vector<unsigned char>& _remove) {
+/// The worst score (QualityMetric.hh) of the kept hexes round `_v` with `_v` moved to `_to`.
+template <class Quality, class Mesh>
+double worst_score_if_moved(Mesh& _m, VertexHandle _v, const Vec3& _to, const std::vector<unsigned char>& _remove) {
   Vec3 keep = _m.point(_v);
   _m.set_point(_v, _to);
   double worst = 1.0;
   for (CellHandle c : _m.vertex_cells(_v)) {
     if (_remove[c.idx()]) continue;
-    double q = ScaledJacobian::evaluate(_m.cell_points(c));
-    if (q > 1e29) q = -1.0;  // a collapsed edge is the worst case, not a perfect hex
+    const double q = hex_score<Quality>(_m.cell_points(c));  // a collapsed edge: the worst case
     worst = std::min(worst, q);
   }
   _m.set_point(_v, keep);
@@ -43,11 +42,10 @@ double worst_sj_if_moved(Mesh& _m, VertexHandle _v, const Vec3& _to, const std::
 }  // namespace detail
 
 /// `_patch_normal(p, patch)`: the tool's outward unit normal on `patch` nearest to p.
-template <class Mesh, class PatchNormal>
+template <class Quality = ScaledJacobian, class Mesh, class PatchNormal>
 void match_points(Mesh& _m, const BoundaryModelT<Mesh>& _bm, const Nages& _N, const CutSurface& _Q,
                   const std::vector<unsigned char>& _remove, PatchNormal&& _patch_normal, MatchState& _S,
                   const PointMatchOptions& _o = {}) {
-  auto t0 = std::chrono::steady_clock::now();
   const double h = _bm.h;
   _S.target.resize(_Q.nodes.size());
   for (std::size_t i = 0; i < _Q.nodes.size(); ++i) _S.target[i] = _m.point(_Q.nodes[i]);
@@ -121,7 +119,7 @@ void match_points(Mesh& _m, const BoundaryModelT<Mesh>& _bm, const Nages& _N, co
     for (auto& c : cands) c.cost = c.dist + 2.0 * h * (1.0 - alignment(c.node, p)) + 2.0 * behind(c.node);
     std::sort(cands.begin(), cands.end(), [](const Cand& a, const Cand& b) { return a.cost < b.cost; });
     if (cands.size() > 4) cands.resize(4);
-    for (auto& c : cands) c.worst = detail::worst_sj_if_moved(_m, _Q.nodes[c.node], np.p, _remove);
+    for (auto& c : cands) c.worst = detail::worst_score_if_moved<Quality>(_m, _Q.nodes[c.node], np.p, _remove);
     const Cand* pick = &cands[0];
     for (auto& c : cands)
       if (c.worst > pick->worst + 0.1 && c.cost < cands[0].cost + 0.05 * h) pick = &c;
@@ -131,7 +129,6 @@ void match_points(Mesh& _m, const BoundaryModelT<Mesh>& _bm, const Nages& _N, co
     _S.constraint[pick->node] = NodeConstraint{NodeConstraint::Fixed, p, 0};
     ++_S.points_matched;
   }
-  _S.seconds_points = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 }  // namespace hexcut

@@ -14,7 +14,8 @@
 ///
 /// A mesh cut twice keeps the first cut's origins: the arrays are only created when missing.
 #include <hexcut/Core/HexMeshT.hh>
-#include <hexcut/Cut/BoundaryModel.hh>
+#include <hexcut/Cut/internal/BoundaryModel.hh>
+#include <hexcut/Quality/ScaledJacobian.hh>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -148,10 +149,11 @@ void mark_new_nodes(Mesh& _m, std::size_t _first) {
   for (std::size_t v = _first; v < p.size(); ++v) p[v] = -1;
 }
 
-/// Fills hexcut_changed, hexcut_sj (by `Quality`), hexcut_entity (from the final node
+/// Fills hexcut_changed, hexcut_sj (the scaled Jacobian whatever metric the cut optimised: the
+/// name says what it holds, and it is what FE pre-processors show), hexcut_entity (from the final node
 /// constraints, empty = none) and interpolates the snapshot's fields at moved and new nodes.
 /// `_h` sizes the search grid.
-template <class Quality, class Mesh>
+template <class Mesh>
 void end_provenance(Mesh& _m, const ProvenanceSnapshot& _S, const std::vector<NodeConstraint>& _constraint, double _h) {
   auto op = _m.template find_vertex_property<Vec3>("hexcut:origin_point");
   auto onode = _m.template find_vertex_property<int>("hexcut_origin_node");
@@ -169,7 +171,7 @@ void end_provenance(Mesh& _m, const ProvenanceSnapshot& _S, const std::vector<No
     if (!changed)
       for (VertexHandle v : _m.cell_vertices(c)) if (moved[v.idx()]) { changed = 1; break; }
     _m.property(ch, c) = changed;
-    const double q = Quality::evaluate(_m.cell_points(c));
+    const double q = ScaledJacobian::evaluate(_m.cell_points(c));
     _m.property(sj, c) = q > 1e29 ? -1.0 : q;  // a degenerate hex counts as inverted
   }
   // entity and its id (NAGES point or curve id, tool patch id); a node this cut left on no

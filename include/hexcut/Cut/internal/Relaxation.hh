@@ -15,9 +15,10 @@
 /// valid one). Every relaxed entity is listed with its kind, id, position and reason, so a user
 /// sees exactly where the result is not exact. Mesh corners never move.
 #include <hexcut/Cut/CutReport.hh>
-#include <hexcut/Cut/EdgeRings.hh>
-#include <hexcut/Cut/ResultCheck.hh>
-#include <hexcut/Cut/Smoothing.hh>
+#include <hexcut/Cut/internal/EdgeRings.hh>
+#include <hexcut/Cut/internal/ResultCheck.hh>
+#include <hexcut/Cut/internal/Smoothing.hh>
+#include <optional>
 #include <string>
 
 namespace hexcut {
@@ -26,13 +27,16 @@ struct RelaxOptions {
   /// Rings of edges around a bad hex that a relaxation step may move: one ring lets the hex's
   /// own nodes move against fixed neighbours; two give the neighbours room to follow.
   int widen_rings = 2;
-  /// Hexes below this scaled Jacobian (valid but poor) get the `widen` step too, never an
-  /// unmatching one: 0.2 is the paper's line between bad and acceptable elements.
-  double acceptable_sj = 0.2;
+  /// Hexes scoring below this (valid but poor; a score, QualityMetric.hh) get the `widen` and
+  /// `loosen` steps too, never an unmatching one. Unset: the metric's acceptable() (0.2 for the
+  /// scaled Jacobian, the paper's line between bad and acceptable elements).
+  std::optional<double> acceptable;
   bool enabled = true;
   /// Sweeps of the untangling descent (ConstrainedSmootherT::untangle) before each step's
-  /// smoothing, on the corner values below acceptable_sj (0: none).
+  /// smoothing, on the corner values below the acceptable score (0: none).
   int untangle_sweeps = 30;
+  template <class Quality>
+  double acceptable_score_for() const { return acceptable ? *acceptable : acceptable_score<Quality>(); }
 };
 
 template <class Mesh, class ToolKernel, class BKernel, class Quality = ScaledJacobian>
@@ -123,13 +127,14 @@ public:
       // than the step found, the step again from the same start with max-min moves only,
       // which never make a valid hex invalid
       const std::size_t bad_before = _check.bad_cells().size();
+      const double acceptable = _o.template acceptable_score_for<Quality>();
       const std::vector<Vec3> start_points = m_.points();
       const std::vector<NodeConstraint> start_constraint = c_;
       const ResultCheck start_check = _check;
       const std::size_t log_before = _log.size();
       auto region_min = [&] {
-        double q = 2.0;
-        for (CellHandle c : _region) if (!m_.is_deleted(c)) q = std::min(q, Quality::evaluate(m_.cell_points(c)));
+        double q = 2.0;  // above every score
+        for (CellHandle c : _region) if (!m_.is_deleted(c)) q = std::min(q, hex_score<Quality>(m_.cell_points(c)));
         return q;
       };
       const double min_before = poor_only ? region_min() : 0.0;
@@ -139,9 +144,9 @@ public:
       };
       auto smooth = [&](bool _untangle) {
         ConstrainedSmootherT<Mesh, ToolKernel, BKernel, Quality> sm(m_, bm_, N_, tk_, bk_, c_, local, so);
-        if (_untangle) sm.untangle(so, _o.acceptable_sj, _o.untangle_sweeps);
+        if (_untangle) sm.untangle(so, acceptable, _o.untangle_sweeps);
         sm.run(so);
-        return check_result(m_, tk_, _region, _o.acceptable_sj);
+        return check_result<Quality>(m_, tk_, _region, acceptable);
       };
       _check = smooth(_o.untangle_sweeps > 0);
       if (_o.untangle_sweeps > 0 && _check.bad_cells().size() > bad_before) {

@@ -10,7 +10,7 @@
 /// The check is independent of how the cut got there, so the cutter, the command line and the
 /// tests all ask the same question.
 #include <hexcut/Core/Parallel.hh>
-#include <hexcut/Quality/ScaledJacobian.hh>
+#include <hexcut/Quality/QualityMetric.hh>
 #include <hexcut/Quality/Validity.hh>
 #include <algorithm>
 #include <string>
@@ -20,7 +20,7 @@ namespace hexcut {
 
 struct ResultCheck {
   std::vector<CellHandle> inverted;     ///< SJ <= flat_sj at one of the nine points, or degenerate
-  std::vector<CellHandle> poor;         ///< valid, but below the acceptable quality (RelaxOptions)
+  std::vector<CellHandle> poor;         ///< valid, but scoring below the acceptable (RelaxOptions)
   std::vector<CellHandle> twisted;      ///< valid at the nine points, folded inside
   std::vector<CellHandle> inside_tool;  ///< centroid inside the tool
   std::size_t nonmanifold_edges = 0;    ///< boundary edges not in exactly two boundary quads
@@ -51,14 +51,15 @@ constexpr double flat_sj = 1e-6;
 inline bool sj_unusable(double _q) { return !(_q > flat_sj) || _q > 1e29; }
 
 /// True when a hex is unusable at Verdict's nine points (inverted, flat or with a collapsed edge).
-template <class Quality = ScaledJacobian>
-bool hex_inverted(const std::array<Vec3, 8>& _p) {
-  return sj_unusable(Quality::evaluate(_p));
+inline bool hex_inverted(const std::array<Vec3, 8>& _p) {
+  return sj_unusable(ScaledJacobian::evaluate(_p));
 }
 
 /// Checks the mesh. `_twist_cells`: the hexes to prove untwisted (the changed region; the
-/// others are the input's own). `_tk`: the tool kernel (inside, do_intersect_box).
-template <class Mesh, class Kernel>
+/// others are the input's own). `_tk`: the tool kernel (inside, do_intersect_box). A hex is
+/// inverted by its scaled Jacobian whatever the metric; `_acceptable` is a score of `Quality`
+/// below which a valid hex is poor.
+template <class Quality = ScaledJacobian, class Mesh, class Kernel>
 ResultCheck check_result(const Mesh& _m, const Kernel& _tk, const std::vector<CellHandle>& _twist_cells,
                          double _acceptable = 0.0) {
   ResultCheck R;
@@ -72,7 +73,7 @@ ResultCheck check_result(const Mesh& _m, const Kernel& _tk, const std::vector<Ce
     auto p = _m.cell_points(live[i]);
     const double q = ScaledJacobian::evaluate(p);
     if (sj_unusable(q)) flag[i] |= 1;
-    else if (q < _acceptable) flag[i] |= 4;
+    else if ((std::is_same_v<Quality, ScaledJacobian> ? q : hex_score<Quality>(p)) < _acceptable) flag[i] |= 4;
     Vec3 bl = p[0], bh = p[0], g = Vec3::Zero();
     for (const auto& x : p) { bl = bl.cwiseMin(x); bh = bh.cwiseMax(x); g += x / 8.0; }
     if ((bh.array() < lo.array()).any() || (bl.array() > hi.array()).any()) return;

@@ -3,20 +3,22 @@
 /// Stage 5: constrained smoothing and quality optimisation of the region the cut changed.
 /// Each active node moves only along what it is bound to (fixed at NAGES points and mesh
 /// corners, sliding along its curve, on its tool patch or input boundary patch, free inside).
-/// A move is accepted only if the worst scaled Jacobian of the node's hexes does not drop, so the
+/// A move is accepted only if the worst score (the quality metric's value on a common scale,
+/// QualityMetric.hh; for the scaled Jacobian the value itself) of the node's hexes does not drop, so the
 /// mesh minimum never decreases and an inverted hex can only get better. First a smart
 /// Laplacian, then a pattern search that maximises the local minimum (untangling included).
 /// Nodes outside the active region are never written, so they keep their exact coordinates.
 #include <hexcut/Core/Parallel.hh>
-#include <hexcut/Cut/BoundaryModel.hh>
-#include <hexcut/Cut/Nages.hh>
-#include <hexcut/Quality/ScaledJacobian.hh>
+#include <hexcut/Cut/internal/BoundaryModel.hh>
+#include <hexcut/Cut/internal/Nages.hh>
+#include <hexcut/Quality/QualityMetric.hh>
 #include <hexcut/Quality/Validity.hh>
 #include <chrono>
 #include <cmath>
 
 namespace hexcut {
 
+/// Quality thresholds here are scores (QualityMetric.hh): 1 best, negative inverted.
 struct SmoothingOptions {
   int max_sweeps = 40;
   double target_min = 0.6;   ///< pattern search runs on nodes whose local minimum is below this
@@ -48,7 +50,6 @@ struct SmoothingResult {
   int sweeps = 0;
   std::size_t n_active = 0, moves = 0;
   double min_before = 0, min_after = 0;
-  double seconds = 0;
 };
 
 template <class Mesh, class ToolKernel, class BKernel, class Quality = ScaledJacobian>
@@ -126,9 +127,10 @@ public:
     return _p;
   }
 
+  /// The hex's score (QualityMetric.hh): higher is better whatever the metric, and a collapsed
+  /// edge is worse than any valid hex.
   double cell_quality(const std::array<Vec3, 8>& _p) const {
-    double q = Quality::evaluate(_p);
-    if (q > 1e29) return -1.0;  // a collapsed edge is worse than any valid hex
+    double q = hex_score<Quality>(_p);
     // strict: also the least normalised det J sampled inside (27 points and one subdivision,
     // Validity.hh), so a hex folded between the nine points reads as inverted and gets fixed
     if (strict_ && q > 0) q = std::min(q, hex_validity(_p, 1).min_sampled);
@@ -153,7 +155,7 @@ public:
     strict_ = _o.strict_validity;
     // the hexes the active nodes touch, and a cache of their quality kept current on every
     // accepted move, so the per-sweep statistics cost no quality evaluations
-    cell_q_.assign(m_.n_cells_storage(), 2.0);
+    cell_q_.assign(m_.n_cells_storage(), 2.0);  // above every score: not yet measured
     region_.clear();
     for (int v : nodes)
       for (CellHandle c : m_.vertex_cells(VertexHandle(v)))
@@ -209,7 +211,6 @@ public:
       if (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > _o.max_seconds) break;
     }
     R.min_after = region_stats().min;
-    R.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return R;
   }
 
@@ -330,7 +331,7 @@ private:
     for (CellHandle c : m_.vertex_cells(_v)) {
       auto p = m_.cell_points(c);
       Quality::corner_values(p, q);
-      for (double x : q) e += std::exp(-8.0 * (x > 1e29 ? -1.0 : x));
+      for (double x : q) e += std::exp(-8.0 * quality_score<Quality>(x));
     }
     return e;
   }

@@ -3,7 +3,7 @@
 /// NAGES as legacy VTK POLYDATA for ParaView: VERTICES for the points, LINES for ge and il
 /// curves (polylines through their points), POLYGONS for the face patches (their tool
 /// triangles inside the mesh); cell data `kind` = 0 gp, 1 ip, 2 ge, 3 il, 4 f.
-#include <hexcut/Cut/Nages.hh>
+#include <hexcut/Cut/internal/Nages.hh>
 #include <hexcut/IO/IOCommon.hh>
 #include <cstdio>
 #include <filesystem>

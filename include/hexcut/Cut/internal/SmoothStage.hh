@@ -1,0 +1,62 @@
+#pragma once
+/// \file SmoothStage.hh
+/// Stage 5: constrained smoothing of the changed region (Smoothing.hh), two strategies from
+/// the same start, the better kept.
+#include <hexcut/Cut/internal/CutContext.hh>
+#include <hexcut/Cut/internal/ResultCheck.hh>
+#include <hexcut/Cut/internal/Smoothing.hh>
+
+namespace hexcut {
+namespace internal {
+
+/// Max-min moves alone keep every valid hex valid but stall where an inverted hex needs a
+/// neighbour to give a little; untangling first (a move may trade one hex for two), then the
+/// max-min moves, frees those. Neither is better on every cut: both run, and the result with
+/// fewer hexes inverted, twisted or inside the tool, then the higher minimum, stays.
+template <class Ctx>
+void smooth_changed_region(Ctx& _c) {
+  using Mesh = std::remove_reference_t<decltype(_c.mesh)>;
+  using Kernel = typename Ctx::Kernel;
+  auto& m = _c.mesh;
+  const CutOptions& o = _c.options;
+  _c.timed("smooth", [&](StageReport& st) {
+    std::vector<NodeConstraint>& constraint = _c.constraint->values();
+    const std::vector<Vec3> start_points = m.points();
+    const std::vector<NodeConstraint> start_constraint = constraint;
+    auto smooth_with = [&](bool _untangle_first, std::size_t& _untangled) {
+      ConstrainedSmootherT<Mesh, Kernel, Kernel, typename Ctx::Quality> sm(m, _c.boundary, _c.nages, _c.tk(), _c.bk(), constraint,
+                                                                           _c.active->values(), o.smoothing);
+      _untangled = _untangle_first ? sm.untangle(o.smoothing, o.smoothing.untangle_target, o.smoothing.untangle_sweeps) : 0;
+      return sm.run(o.smoothing);
+    };
+    std::size_t untangled = 0;
+    auto r = smooth_with(false, untangled);
+    if (o.smoothing.untangle_sweeps > 0) {
+      // judged as the result is: hexes inverted, twisted or inside the tool, then the minimum
+      auto score = [&] { return std::make_pair(check_result(m, _c.tk(), _c.region).bad_cells().size(), _c.cells_quality(_c.region).min); };
+      const auto plain = score();
+      const std::vector<Vec3> plain_points = m.points();
+      std::vector<NodeConstraint> plain_constraint = constraint;
+      for (VertexHandle v : m.vertices()) m.set_point(v, start_points[v.idx()]);
+      constraint = start_constraint;
+      std::size_t u = 0;
+      auto r2 = smooth_with(true, u);
+      const auto other = score();
+      const bool better = other.first < plain.first || (other.first == plain.first && other.second > plain.second);
+      st.counts.emplace_back("untangle_first", better ? 1.0 : 0.0);
+      if (better) { r = r2; untangled = u; }
+      else {
+        for (VertexHandle v : m.vertices()) m.set_point(v, plain_points[v.idx()]);
+        constraint.swap(plain_constraint);
+      }
+    }
+    st.counts.insert(st.counts.end(), {{"active_nodes", double(r.n_active)}, {"sweeps", double(r.sweeps)}, {"moves", double(r.moves)},
+                                       {"untangle_moves", double(untangled)}, {"min_before", r.min_before}, {"min_after", r.min_after}});
+    st.has_quality = true;
+    st.quality_of = "hexes of the changed region";
+    st.quality = _c.cells_quality(_c.region);
+  });
+}
+
+}  // namespace internal
+}  // namespace hexcut
