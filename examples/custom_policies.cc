@@ -1,7 +1,8 @@
 // custom-policies [MESH] [TOOL] [OUT_DIR]
 //
 // Swapping a policy of the cut without touching the core: each traits bundle derives from
-// hexcut::DefaultCutTraits and overrides one member. The same cut (default: the demo plate and
+// hexcut::DefaultCutTraits (or hexcut::EigenCutTraits, the same without CGAL) and overrides one
+// member: the path finder, the weights, the quality metric the cut optimises, the kernel. The same cut (default: the demo plate and
 // cylinder of examples/data) runs with each bundle; the program prints the quality of each
 // result and writes it to OUT_DIR (default /tmp) as custom_policies_<name>.vtk.
 #include <hexcut/hexcut.hh>
@@ -25,6 +26,13 @@ struct PlainDijkstra : hexcut::DefaultCutTraits {
 struct Heavy : hexcut::DefaultCutTraits {
   using Weights = hexcut::FixedWeightsT<5, 2>;
 };
+// Optimise the condition number (lower is better: hexes nearer to cubes) instead of the
+// scaled Jacobian; the printed quality stays the scaled Jacobian.
+struct Cubes : hexcut::DefaultCutTraits {
+  using Quality = hexcut::ConditionNumber;
+};
+// The intersection kernel without CGAL (its own BVH): the same cut, no CGAL code involved.
+struct NoCgal : hexcut::EigenCutTraits {};
 
 template <class Traits>
 bool run(const char* _name, const hexcut::MeshData& _in, const hexcut::ToolMesh& _tool, const std::string& _out_dir) {
@@ -50,6 +58,8 @@ int main(int argc, char** argv) {
     bool ok = run<hexcut::DefaultCutTraits>("default", in, tool, out_dir);
     ok = run<PlainDijkstra>("PlainDijkstra", in, tool, out_dir) && ok;
     ok = run<Heavy>("Heavy", in, tool, out_dir) && ok;
+    ok = run<Cubes>("Cubes", in, tool, out_dir) && ok;
+    ok = run<NoCgal>("NoCgal", in, tool, out_dir) && ok;
     return ok ? 0 : 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "custom-policies: %s\n", e.what());

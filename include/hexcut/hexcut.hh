@@ -9,6 +9,8 @@
 #include <hexcut/IO/CutSets.hh>
 #include <hexcut/IO/ReadMesh.hh>
 #include <hexcut/Kernel/Cgal/DefaultCutTraits.hh>
+#include <hexcut/Kernel/Eigen/EigenCutTraits.hh>
+#include <hexcut/Quality/ConditionNumber.hh>
 #include <hexcut/Quality/InputHexes.hh>
 #include <hexcut/Quality/QualityStats.hh>
 #include <hexcut/Tool/ReadTool.hh>
