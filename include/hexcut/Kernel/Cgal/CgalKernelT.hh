@@ -8,6 +8,7 @@
 /// The kernel owns a copy of the tool (the tree points into it), so it can outlive the mesh it
 /// was built from and can be moved. All const members are safe to call from several threads.
 #include <hexcut/Core/Types.hh>
+#include <hexcut/Kernel/KernelTypes.hh>
 #include <hexcut/Tool/ToolMesh.hh>
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
@@ -44,20 +45,9 @@ public:
   using Tree = CGAL::AABB_tree<Traits>;
   using SideOf = CGAL::Side_of_triangle_mesh<ToolMeshT, K, CGAL::Default, Tree>;
 
-  struct Closest {
-    Vec3 point;     ///< closest point on the surface
-    int face;       ///< its face (-1 if there is none: empty patch)
-    double sq_dist; ///< squared distance to the query
-  };
-  struct SegmentHit {
-    double t;    ///< parameter on the segment, a + t (b - a), in [0, 1]
-    Vec3 point;
-    int face;    ///< the smallest face index among those meeting at this point
-  };
-  struct TriangleHit {
-    Vec3 a, b;  ///< the intersection segment
-    int face;   ///< the tool face
-  };
+  using Closest = KernelClosest;          // (Kernel/KernelTypes.hh)
+  using SegmentHit = KernelSegmentHit;
+  using TriangleHit = KernelTriangleHit;
 
   /// Copies the tool, builds the AABB tree (with distance acceleration) and the inside oracle.
   explicit CgalKernelT(const ToolMeshT& _tool);

@@ -169,20 +169,7 @@ CgalKernelT<ToolMeshT>::segment_hits(const Vec3& _a, const Vec3& _b) const {
       add(g->target(), f);
     }
   }
-  std::sort(hits.begin(), hits.end(), [](const SegmentHit& x, const SegmentHit& y) {
-    return x.t != y.t ? x.t < y.t : x.face < y.face;
-  });
-  // Merge the copies a shared edge or vertex produces (one per incident face).
-  const double len = std::sqrt(l2);
-  std::vector<SegmentHit> out;
-  for (const auto& h : hits) {
-    if (!out.empty() && (h.t - out.back().t) * len <= tol_ && (h.point - out.back().point).norm() <= tol_) {
-      out.back().face = std::min(out.back().face, h.face);
-      continue;
-    }
-    out.push_back(h);
-  }
-  return out;
+  return detail::sorted_merged_hits(std::move(hits), std::sqrt(l2), tol_);
 }
 
 template <class ToolMeshT>
@@ -225,9 +212,7 @@ template <class ToolMeshT>
 std::vector<std::pair<Vec3, Vec3>>
 CgalKernelT<ToolMeshT>::triangle_intersection(const Vec3& _a, const Vec3& _b, const Vec3& _c,
                                               std::size_t* _n_coplanar) const {
-  std::vector<std::pair<Vec3, Vec3>> out;
-  for (const auto& h : triangle_hits(_a, _b, _c, _n_coplanar)) out.emplace_back(h.a, h.b);
-  return out;
+  return detail::hit_segments(triangle_hits(_a, _b, _c, _n_coplanar));
 }
 
 template <class ToolMeshT>

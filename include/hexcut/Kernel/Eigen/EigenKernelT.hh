@@ -30,6 +30,7 @@
 /// patch is ignored by closest_on_patch() (CgalKernelT could return the hint); near-degenerate
 /// configurations within rounding resolve to "on / touching" instead of being decided exactly.
 #include <hexcut/Core/Types.hh>
+#include <hexcut/Kernel/KernelTypes.hh>
 #include <hexcut/Kernel/Eigen/Bvh.hh>
 #include <hexcut/Tool/ToolMesh.hh>
 
@@ -46,20 +47,9 @@ namespace hexcut {
 template <class ToolMeshT = ToolMesh>
 class EigenKernelT {
 public:
-  struct Closest {
-    Vec3 point;     ///< closest point on the surface
-    int face;       ///< its face (-1 if there is none: empty patch)
-    double sq_dist; ///< squared distance to the query
-  };
-  struct SegmentHit {
-    double t;    ///< parameter on the segment, a + t (b - a), in [0, 1]
-    Vec3 point;
-    int face;    ///< the smallest face index among those meeting at this point
-  };
-  struct TriangleHit {
-    Vec3 a, b;  ///< the intersection segment
-    int face;   ///< the tool face
-  };
+  using Closest = KernelClosest;          // (Kernel/KernelTypes.hh)
+  using SegmentHit = KernelSegmentHit;
+  using TriangleHit = KernelTriangleHit;
 
   /// Copies the tool (mesh()) and its triangles, builds the hierarchy. Throws ToolError for a
   /// tool with no faces, Error for a non-finite point.

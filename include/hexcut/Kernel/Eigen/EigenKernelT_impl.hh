@@ -515,18 +515,7 @@ std::vector<typename EigenKernelT<ToolMeshT>::SegmentHit> EigenKernelT<ToolMeshT
               const int n = detail::ek_segment_triangle(_a, _b, bvh_.triangle(_i), tol_t, t, q);
               for (int k = 0; k < n; ++k) hits.push_back(SegmentHit{t[k], q[k], bvh_.face(_i)});
             });
-  std::sort(hits.begin(), hits.end(),
-            [](const SegmentHit& _x, const SegmentHit& _y) { return _x.t != _y.t ? _x.t < _y.t : _x.face < _y.face; });
-  // merge the copies a shared edge or vertex produces (one per incident face)
-  std::vector<SegmentHit> out;
-  for (const auto& h : hits) {
-    if (!out.empty() && (h.t - out.back().t) * len <= tol_ && (h.point - out.back().point).norm() <= tol_) {
-      out.back().face = std::min(out.back().face, h.face);
-      continue;
-    }
-    out.push_back(h);
-  }
-  return out;
+  return detail::sorted_merged_hits(std::move(hits), len, tol_);
 }
 
 template <class ToolMeshT>
@@ -576,9 +565,7 @@ template <class ToolMeshT>
 std::vector<std::pair<Vec3, Vec3>> EigenKernelT<ToolMeshT>::triangle_intersection(const Vec3& _a, const Vec3& _b,
                                                                                   const Vec3& _c,
                                                                                   std::size_t* _n_coplanar) const {
-  std::vector<std::pair<Vec3, Vec3>> out;
-  for (const auto& h : triangle_hits(_a, _b, _c, _n_coplanar)) out.emplace_back(h.a, h.b);
-  return out;
+  return detail::hit_segments(triangle_hits(_a, _b, _c, _n_coplanar));
 }
 
 template <class ToolMeshT>
