@@ -53,9 +53,9 @@ inline InputHexCheck check_input_hexes(const MeshData& _d) {
     double lo = 1e300;
     bool degenerate = false, mirrored = true;
     for (double x : v) {
-      if (x > 1e29) degenerate = true;
+      if (ScaledJacobian::is_degenerate(x)) degenerate = true;
       else lo = std::min(lo, x);
-      mirrored = mirrored && x < -input_flat_sj && x < 1e29;
+      mirrored = mirrored && x < -input_flat_sj && !ScaledJacobian::is_degenerate(x);
     }
     if (mirrored) { r.mirrored.push_back(c); continue; }
     if (r.unusable) continue;

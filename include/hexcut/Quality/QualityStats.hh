@@ -93,7 +93,7 @@ inline QualityStats quality_stats_from_values(const std::vector<double>& _values
     if (v > s.max) s.max = v;
     if (v < 0.2) ++s.below_0_2;
     if (v < 0.0) ++s.inverted;
-    if (v > 1e29) ++s.degenerate;
+    if (ScaledJacobian::is_degenerate(v)) ++s.degenerate;
   }
   return s;
 }

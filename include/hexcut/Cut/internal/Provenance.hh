@@ -15,7 +15,7 @@
 /// A mesh cut twice keeps the first cut's origins: the arrays are only created when missing.
 #include <hexcut/Core/HexMeshT.hh>
 #include <hexcut/Cut/internal/BoundaryModel.hh>
-#include <hexcut/Quality/ScaledJacobian.hh>
+#include <hexcut/Quality/QualityMetric.hh>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -171,8 +171,7 @@ void end_provenance(Mesh& _m, const ProvenanceSnapshot& _S, const std::vector<No
     if (!changed)
       for (VertexHandle v : _m.cell_vertices(c)) if (moved[v.idx()]) { changed = 1; break; }
     _m.property(ch, c) = changed;
-    const double q = ScaledJacobian::evaluate(_m.cell_points(c));
-    _m.property(sj, c) = q > 1e29 ? -1.0 : q;  // a degenerate hex counts as inverted
+    _m.property(sj, c) = hex_score<ScaledJacobian>(_m.cell_points(c));  // a degenerate hex counts as inverted (-1)
   }
   // entity and its id (NAGES point or curve id, tool patch id); a node this cut left on no
   // entity keeps what an earlier cut gave it

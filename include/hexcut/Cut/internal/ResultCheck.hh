@@ -48,7 +48,7 @@ constexpr double flat_sj = 1e-6;
 
 /// True when a scaled Jacobian says the hex is unusable: NaN, flat or inverted, or Verdict's
 /// sentinel for a zero-length edge.
-inline bool sj_unusable(double _q) { return !(_q > flat_sj) || _q > 1e29; }
+inline bool sj_unusable(double _q) { return !(_q > flat_sj) || ScaledJacobian::is_degenerate(_q); }
 
 /// True when a hex is unusable at Verdict's nine points (inverted, flat or with a collapsed edge).
 inline bool hex_inverted(const std::array<Vec3, 8>& _p) {
