@@ -4,6 +4,9 @@
 /// read_tool() accepts, so the tool tests need no data files.
 #include <hexcut/Tool/ToolMesh.hh>
 
+#include <dirent.h>
+
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -16,6 +19,19 @@
 #include <unistd.h>
 
 namespace hexcut_test {
+
+/// The names of the case folders under `_root` (../shared/cases), sorted; none when it is not
+/// there.
+inline std::vector<std::string> case_names(const std::string& _root) {
+  std::vector<std::string> cases;
+  if (DIR* d = opendir(_root.c_str())) {
+    while (dirent* e = readdir(d))
+      if (e->d_name[0] != '.') cases.push_back(e->d_name);
+    closedir(d);
+  }
+  std::sort(cases.begin(), cases.end());
+  return cases;
+}
 
 using hexcut::Vec3;
 

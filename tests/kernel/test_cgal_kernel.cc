@@ -288,13 +288,7 @@ TEST_CASE("cgal kernel: self-intersection") {
 
 TEST_CASE("cgal kernel: the shared case tools") {
   const std::string root = std::string(HEXCUT_SHARED_DIR) + "/cases";
-  std::vector<std::string> cases;
-  if (DIR* d = opendir(root.c_str())) {
-    while (dirent* e = readdir(d))
-      if (e->d_name[0] != '.') cases.push_back(e->d_name);
-    closedir(d);
-  }
-  std::sort(cases.begin(), cases.end());
+  const std::vector<std::string> cases = hexcut_test::case_names(root);
   if (cases.empty()) MESSAGE("no cases under " << root);
   for (const auto& c : cases) {
     const std::string path = root + "/" + c + "/tool.stl";

@@ -71,13 +71,7 @@ std::vector<KernelPair>& tools() {
     named.emplace_back("teardrop prism", to_mesh(make_outline_prism(teardrop_outline(Vec3(0, 0, 0), 0.4, 1.0), 0.3)));
     named.emplace_back("rounded rectangle prism", to_mesh(make_outline_prism(rounded_rectangle_outline(2, 1, 0.25), 0.5)));
     const std::string root = std::string(HEXCUT_SHARED_DIR) + "/cases";
-    std::vector<std::string> cases;
-    if (DIR* d = opendir(root.c_str())) {
-      while (dirent* e = readdir(d))
-        if (e->d_name[0] != '.') cases.push_back(e->d_name);
-      closedir(d);
-    }
-    std::sort(cases.begin(), cases.end());
+    const std::vector<std::string> cases = hexcut_test::case_names(root);
     for (const auto& c : cases) {
       const std::string path = root + "/" + c + "/tool.stl";
       if (FILE* f = std::fopen(path.c_str(), "rb")) std::fclose(f);

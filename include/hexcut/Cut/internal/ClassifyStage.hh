@@ -102,10 +102,10 @@ void classify_hexes(Ctx& _c) {
     st.counts = {{"inside", double(r.n_inside)}, {"restored", double(r.n_restored)}, {"thin", double(r.n_thin)}};
     return r;
   });
+  // the flags become a cell property (one per cell storage index, as classify_cells made them)
   _c.remove.emplace(_c.mesh, "remove", 0);
   std::vector<unsigned char>& flags = _c.remove->values();
-  for (std::size_t i = 0; i < flags.size() && i < _c.deletion.remove.size(); ++i) flags[i] = _c.deletion.remove[i];
-  _c.deletion.remove = {};
+  flags = std::move(_c.deletion.remove);
   _c.n_removed = 0;
   for (auto r : flags) _c.n_removed += r;
   if (_c.mesh.n_cells() > 0 && _c.n_removed == _c.mesh.n_cells())

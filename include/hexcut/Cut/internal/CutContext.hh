@@ -122,24 +122,24 @@ struct CutContextT {
   void debug(const std::string& _line) const { if (options.on_debug) options.on_debug(_line); }
 
   // ---- quality, as the report states it (scaled Jacobian) and as the cut optimises it (scores) ----
-  /// Scaled Jacobian statistics of some hexes, with an optional override of node positions
-  /// (`_at(v, p)` may replace p), in parallel; `_values` receives the values.
-  template <class At>
-  QualityStats cells_quality(const std::vector<CellHandle>& _cells, At&& _at, std::vector<double>* _values = nullptr) const {
+  /// The values of a metric (the scaled Jacobian unless told) on some hexes, in parallel, with
+  /// an optional override of node positions (`_at(v, p)` may replace p).
+  template <class Metric = ScaledJacobian, class At>
+  std::vector<double> cell_values(const std::vector<CellHandle>& _cells, At&& _at) const {
     std::vector<double> v(_cells.size());
     parallel_for(_cells.size(), [&](std::size_t i) {
       auto p = mesh.cell_points(_cells[i]);
       const auto& cv = mesh.cell_vertices(_cells[i]);
       for (int k = 0; k < 8; ++k) _at(cv[k], p[k]);
-      v[i] = ScaledJacobian::evaluate(p);
+      v[i] = Metric::evaluate(p);
     });
-    auto s = quality_stats_from_values(v);
-    if (_values) _values->swap(v);
-    return s;
+    return v;
   }
-  QualityStats cells_quality(const std::vector<CellHandle>& _cells) const {
-    return cells_quality(_cells, [](VertexHandle, Vec3&) {});
+  std::vector<double> cell_values(const std::vector<CellHandle>& _cells) const {
+    return cell_values(_cells, [](VertexHandle, Vec3&) {});
   }
+  /// Scaled Jacobian statistics of some hexes (what the report states).
+  QualityStats cells_quality(const std::vector<CellHandle>& _cells) const { return quality_stats_from_values(cell_values(_cells)); }
   /// The live hexes with a node among the flagged ones (the region a stage changed), each once.
   std::vector<CellHandle> cells_at(const std::vector<unsigned char>& _flag) const {
     std::vector<unsigned char> seen(mesh.n_cells_storage(), 0);

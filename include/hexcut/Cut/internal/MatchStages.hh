@@ -85,17 +85,16 @@ void match_nages_faces(Ctx& _c) {
       const int n = Q.node_index[v.idx()];
       if (n >= 0) p = _c.match.target[n];
     };
+    using Quality = typename Ctx::Quality;
+    const std::vector<double> sj = _c.cell_values(cells, matched_at);
     st.has_quality = true;
     st.quality_of = "kept hexes at the cut, nodes at their matched positions, no pillow";
-    st.quality = _c.cells_quality(cells, matched_at);
+    st.quality = quality_stats_from_values(sj);
     _c.matched = st.quality;
+    // the metric's own values (the same ones when it is the scaled Jacobian)
+    const std::vector<double> q = std::is_same_v<Quality, ScaledJacobian> ? sj : _c.template cell_values<Quality>(cells, matched_at);
     _c.matched_min_score = 2.0;  // above every score
-    for (CellHandle c : cells) {
-      auto p = _c.mesh.cell_points(c);
-      const auto& cv = _c.mesh.cell_vertices(c);
-      for (int k = 0; k < 8; ++k) matched_at(cv[k], p[k]);
-      _c.matched_min_score = std::min(_c.matched_min_score, hex_score<typename Ctx::Quality>(p));
-    }
+    for (double v : q) _c.matched_min_score = std::min(_c.matched_min_score, quality_score<Quality>(v));
   });
 }
 

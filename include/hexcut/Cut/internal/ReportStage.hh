@@ -41,9 +41,9 @@ const CutReport& finish_report(Ctx& _c) {
   }
   r.n_hex_out = _c.mesh.n_cells();
   r.n_nodes_out = _c.mesh.n_vertices();
-  std::vector<double> vals;
   const std::vector<CellHandle> live = _c.live_cells();
-  r.quality = _c.cells_quality(live, [](VertexHandle, Vec3&) {}, &vals);
+  const std::vector<double> vals = _c.cell_values(live);
+  r.quality = quality_stats_from_values(vals);
   r.histogram = histogram(vals, 10, -1.0, 1.0);
   std::vector<int> idx(vals.size());
   std::iota(idx.begin(), idx.end(), 0);
