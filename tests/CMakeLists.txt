@@ -13,7 +13,10 @@ target_link_libraries(hexcut_core_tests PRIVATE hexcut::hexcut hexcut_exodus doc
 target_compile_definitions(hexcut_core_tests PRIVATE
   HEXCUT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   HEXCUT_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
-doctest_discover_tests(hexcut_core_tests)
+# Tests named "shared: ..." read ../shared (tests/shared_data.hh); without it each prints one
+# "hexcut-skipped:" line and ctest reports it skipped.
+set(HEXCUT_DOCTEST_PROPERTIES SKIP_REGULAR_EXPRESSION "hexcut-skipped:")
+doctest_discover_tests(hexcut_core_tests PROPERTIES ${HEXCUT_DOCTEST_PROPERTIES})
 
 # Compile-fail checks of the policy concepts: each target breaks one policy of a good traits
 # bundle (tests/compile_fail/bad_policies.cc); building it must stop with the static_assert that
@@ -42,7 +45,7 @@ if(HEXCUT_WITH_CGAL)
   target_compile_definitions(hexcut_kernel_tests PRIVATE
     HEXCUT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
     HEXCUT_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
-  doctest_discover_tests(hexcut_kernel_tests)
+  doctest_discover_tests(hexcut_kernel_tests PROPERTIES ${HEXCUT_DOCTEST_PROPERTIES})
 else()
   message(STATUS "hexcut: no CGAL: the kernel tests (hexcut_kernel_tests) are skipped")
 endif()
@@ -132,6 +135,11 @@ if(HEXCUT_BUILD_EXAMPLES AND HEXCUT_WITH_CGAL)
     COMMAND ${HEXCUT_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/signal_cli.sh $<TARGET_FILE:hexcut-cli>)
   set_tests_properties(hexcut_cli_signal PROPERTIES TIMEOUT 300 LABELS cli)
 
+  # The checks below read ../shared (the evaluator, its cases, the reproducers) and are
+  # registered only where it is: a clone without it says so here, once.
+  if(NOT IS_DIRECTORY ${_hexcut_shared})
+    message(STATUS "hexcut: ${_hexcut_shared} not found: the evaluator checks (repro, families, info vs eval, nages) are skipped")
+  endif()
   if(EXISTS ${_hexcut_shared}/repro/inputs)
     # Inputs that once crashed, hung, over-read or cut invalidly: each ends as listed.
     add_test(NAME hexcut_cli_repro

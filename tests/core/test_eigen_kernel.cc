@@ -11,6 +11,8 @@
 #include <hexcut/Tool/ToolCheck.hh>
 #include <hexcut/Tool/ToolGenerators.hh>
 
+#include "../own_cases.hh"
+#include "../shared_data.hh"
 #include "../tool_fixtures.hh"
 
 #if defined(CGAL_VERSION_NR)
@@ -531,49 +533,61 @@ TEST_CASE("eigen kernel: bad input, moves, threads") {
   CHECK(wrong == 0);
 }
 
-TEST_CASE("eigen kernel: the shared case tools (inside against the winding number)") {
-  const std::string root = std::string(HEXCUT_SHARED_DIR) + "/cases";
-  const std::vector<std::string> cases = hexcut_test::case_names(root);
-  if (cases.empty()) MESSAGE("no cases under " << root);
-  for (const auto& c : cases) {
+namespace {
+/// A case tool against the brute-force distance and the winding number.
+void check_case_tool(const std::string& c, const ToolMesh& m) {
+  EigenKernel k(m);
+  CHECK(!EigenKernel::self_intersection(m));
+  const Vec3 far = k.bbox_max() + Vec3(1, 1, 1);
+  CHECK(k.side(far) == 1);
+  const auto cl = k.closest(far);
+  CHECK(k.closest(cl.point).sq_dist < 1e-20);
+  CHECK(k.side(cl.point) == 0);
+  const double diag = (k.bbox_max() - k.bbox_min()).norm();
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> U(0, 1);
+  int n = 0, wrong = 0, n_in = 0, dist_wrong = 0;
+  for (int i = 0; i < 150; ++i) {
+    const Vec3 lo = k.bbox_min() - 0.05 * (k.bbox_max() - k.bbox_min());
+    const Vec3 hi = k.bbox_max() + 0.05 * (k.bbox_max() - k.bbox_min());
+    const Vec3 p = lo + Vec3(U(rng), U(rng), U(rng)).cwiseProduct(hi - lo);
+    const auto r = k.closest(p);
+    dist_wrong += r.sq_dist != brute_sq_dist(m, p);
+    if (r.sq_dist < 1e-8 * diag * diag) continue;  // too near the surface for the winding number
+    const double w = winding_number(m, p);
+    const int expect = w > 0.5 ? -1 : 1;
+    wrong += k.side(p) != expect;
+    n_in += expect < 0;
+    ++n;
+  }
+  MESSAGE(c << ": " << m.n_faces() << " faces, " << n << " points (" << n_in << " inside), " << wrong
+            << " sides and " << dist_wrong << " distances wrong");
+  CHECK(n > 100);
+  CHECK(wrong == 0);
+  CHECK(dist_wrong == 0);
+  // the mesh nodes of a hex grid aligned with the tool's box corners: on-plane points are 0
+  for (auto v : m.vertices()) {
+    if (v.idx() % 7) continue;
+    CHECK(k.side(detail::tool_vec3(m.point(v))) == 0);
+  }
+}
+}  // namespace
+
+TEST_CASE("eigen kernel: the own case tools (inside against the winding number)") {
+  for (const auto& oc : hexcut_test::own_cases()) {
+    CAPTURE(oc.name);
+    check_case_tool(oc.name, to_mesh(oc.tool));
+  }
+}
+
+TEST_CASE("shared: eigen kernel: the public case tools (inside against the winding number)") {
+  HEXCUT_NEEDS_SHARED("cases");
+  const std::string root = hexcut_test::shared_path("cases");
+  for (const auto& c : hexcut_test::case_names(root)) {
     const std::string path = root + "/" + c + "/tool.stl";
     if (FILE* f = std::fopen(path.c_str(), "rb")) std::fclose(f);
     else continue;
     CAPTURE(path);
-    ToolMesh m = read_tool(path);
-    EigenKernel k(m);
-    CHECK(!EigenKernel::self_intersection(m));
-    const Vec3 far = k.bbox_max() + Vec3(1, 1, 1);
-    CHECK(k.side(far) == 1);
-    const auto cl = k.closest(far);
-    CHECK(k.closest(cl.point).sq_dist < 1e-20);
-    CHECK(k.side(cl.point) == 0);
-    const double diag = (k.bbox_max() - k.bbox_min()).norm();
-    std::mt19937 rng(17);
-    std::uniform_real_distribution<double> U(0, 1);
-    int n = 0, wrong = 0, n_in = 0, dist_wrong = 0;
-    for (int i = 0; i < 150; ++i) {
-      const Vec3 lo = k.bbox_min() - 0.05 * (k.bbox_max() - k.bbox_min());
-      const Vec3 hi = k.bbox_max() + 0.05 * (k.bbox_max() - k.bbox_min());
-      const Vec3 p = lo + Vec3(U(rng), U(rng), U(rng)).cwiseProduct(hi - lo);
-      const auto r = k.closest(p);
-      dist_wrong += r.sq_dist != brute_sq_dist(m, p);
-      if (r.sq_dist < 1e-8 * diag * diag) continue;  // too near the surface for the winding number
-      const double w = winding_number(m, p);
-      const int expect = w > 0.5 ? -1 : 1;
-      wrong += k.side(p) != expect;
-      n_in += expect < 0;
-      ++n;
-    }
-    MESSAGE(c << ": " << m.n_faces() << " faces, " << n << " points (" << n_in << " inside), " << wrong
-              << " sides and " << dist_wrong << " distances wrong");
-    CHECK(n > 100);
-    CHECK(wrong == 0);
-    CHECK(dist_wrong == 0);
-    // the mesh nodes of a hex grid aligned with the tool's box corners: on-plane points are 0
-    for (auto v : m.vertices()) {
-      if (v.idx() % 7) continue;
-      CHECK(k.side(detail::tool_vec3(m.point(v))) == 0);
-    }
+    check_case_tool(c, read_tool(path));
   }
 }

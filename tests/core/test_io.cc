@@ -3,6 +3,8 @@
 
 #include <hexcut/IO/ReadMesh.hh>
 
+#include "../shared_data.hh"
+
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -852,9 +854,9 @@ TEST_CASE("io: a commit group replaces no file unless every write of it succeede
   CHECK(registered() == 0);
 }
 
-TEST_CASE("io: the shared test cases read") {
+TEST_CASE("shared: io: the public test cases read") {
+  HEXCUT_NEEDS_SHARED("cases");
   const fs::path cases = fs::path(HEXCUT_SHARED_DIR) / "cases";
-  if (!fs::is_directory(cases)) return;
   const std::pair<const char*, size_t> expect[] = {
       {"block_corner", 8000}, {"through_hole", 6912}, {"sphere_pocket", 6912}, {"nut_chamfer", 768}};
   for (const auto& e : fs::directory_iterator(cases)) {

@@ -1,6 +1,6 @@
 // The policies are real (issue 11): whole cuts in the core suite, without CGAL, through the
 // traits bundle alone -- the Eigen-only kernel (EigenCutTraits) and the second quality metric
-// (ConditionNumber, lower is better) -- on the four public cases' own files. Each output is
+// (ConditionNumber, lower is better) -- on the project's own four cases (own_cases.hh; the public files too when ../shared is there). Each output is
 // judged here, independently of the report: every hex valid (scaled Jacobian > 0), every
 // boundary node on the input boundary or on the tool (brute-force distance to the triangles)
 // within 0.1 h (the evaluator's tolerance), every NAGES point a node, the volume within 1 % of the truth. And the second metric changes
@@ -15,6 +15,9 @@
 #include <hexcut/Quality/ConditionNumber.hh>
 #include <hexcut/Quality/QualityMetric.hh>
 #include <hexcut/Tool/ReadTool.hh>
+
+#include "../own_cases.hh"
+#include "../shared_data.hh"
 
 #include <algorithm>
 #include <cmath>
@@ -34,16 +37,26 @@ struct NoCgalCubes : EigenCutTraits { using Quality = ConditionNumber; };  // on
 static_assert(check_quality_metric<ConditionNumber>());
 static_assert(check_cut_traits<NoCgalCubes>());
 
-const std::string cases_dir = std::string(HEXCUT_SHARED_DIR) + "/cases/";
+/// A case's input: the mesh, the tool, the volume of mesh minus tool.
+struct CaseInput {
+  std::string name;
+  MeshData mesh;
+  ToolMesh tool;
+  double volume = 0;
+};
 
-double truth_volume(const std::string& _case) {
-  std::ifstream f(cases_dir + _case + "/case.json");
+CaseInput own_case(const hexcut_test::OwnCase& _c) { return {_c.name, _c.mesh, hexcut_test::to_mesh(_c.tool), _c.volume}; }
+
+/// A public case from ../shared/cases (its truth volume from case.json).
+CaseInput public_case(const std::string& _case) {
+  const std::string dir = hexcut_test::shared_path("cases") + "/" + _case;
+  std::ifstream f(dir + "/case.json");
   std::stringstream ss;
   ss << f.rdbuf();
   std::smatch m;
   const std::string s = ss.str();
   REQUIRE(std::regex_search(s, m, std::regex("\"truth_volume\":\\s*([0-9.eE+-]+)")));
-  return std::stod(m[1]);
+  return {_case, read_mesh(dir + "/mesh.vtk"), read_tool(dir + "/tool.stl"), std::stod(m[1])};
 }
 
 /// Volume of a trilinear hex: 2x2x2 Gauss points integrate its det J exactly.
@@ -122,10 +135,11 @@ struct Outcome {
 };
 
 template <class Traits>
-Outcome cut_public(const std::string& _case) {
-  HexMesh m = to_mesh(read_mesh(cases_dir + _case + "/mesh.vtk"));
+Outcome cut_case(const CaseInput& _in) {
+  HexMesh m = to_mesh(_in.mesh);
   const HexMesh input = m;
-  const ToolMesh tool = read_tool(cases_dir + _case + "/tool.stl");
+  const ToolMesh& tool = _in.tool;
+  const std::string& _case = _in.name;
   HexCutterT<HexMesh, Traits> cutter;  // the traits bundle is the only change
   const CutReport& rep = cutter.cut(m, tool);
   REQUIRE(rep.valid);
@@ -151,7 +165,7 @@ Outcome cut_public(const std::string& _case) {
     for (VertexHandle v : m.vertices()) best = std::min(best, (m.point(v) - np.p).norm());
     worst_point = std::max(worst_point, best);
   }
-  const double vt = truth_volume(_case);
+  const double vt = _in.volume;
   MESSAGE(_case << " (" << std::string(Traits::Quality::name) << ", Eigen kernel): " << rep.n_hex_in << " -> " << o.n_hex << " hexes, SJ min "
                 << o.min_sj << ", max condition " << o.max_condition << ", volume error " << (o.volume - vt) / vt
                 << ", boundary nodes off by " << worst / h << " h, points off by " << worst_point / h << " h");
@@ -197,24 +211,42 @@ TEST_CASE("policies: the condition number is a metric where lower is better, and
   CHECK(acceptable_score<ConditionNumber>() == 0.125);
 }
 
-TEST_CASE("policies: without CGAL, the Eigen kernel cuts the four public cases") {
-  for (const char* c : {"block_corner", "through_hole", "sphere_pocket", "nut_chamfer"}) {
-    CAPTURE(c);
-    cut_public<NoCgal>(c);
+TEST_CASE("policies: without CGAL, the Eigen kernel cuts the four cases") {
+  for (const auto& c : hexcut_test::own_cases()) {
+    CAPTURE(c.name);
+    cut_case<NoCgal>(own_case(c));
   }
 }
 
+/// The cut that optimises the condition number has the lower worst condition number. The
+/// reverse is not asserted: the smoother is a local optimiser, so optimising one metric can
+/// land on a better optimum of another.
+void second_metric_changes_the_cut(const CaseInput& _in) {
+  const Outcome sj = cut_case<NoCgal>(_in);
+  const Outcome cond = cut_case<NoCgalCubes>(_in);
+  CHECK(cond.max_condition < sj.max_condition);
+  CHECK(cond.n_hex == sj.n_hex);  // the metric moves nodes; it changes no topology here
+}
+
 TEST_CASE("policies: the second metric changes the cut the expected way") {
+  for (const auto& c : hexcut_test::own_cases()) {
+    CAPTURE(c.name);
+    second_metric_changes_the_cut(own_case(c));
+  }
+}
+
+TEST_CASE("shared: policies: without CGAL, the Eigen kernel cuts the four public cases") {
+  HEXCUT_NEEDS_SHARED("cases");
   for (const char* c : {"block_corner", "through_hole", "sphere_pocket", "nut_chamfer"}) {
     CAPTURE(c);
-    const Outcome sj = cut_public<NoCgal>(c);
-    const Outcome cond = cut_public<NoCgalCubes>(c);
-    // the cut that optimises the condition number has the lower worst condition number. The
-    // reverse is not asserted: on block_corner the condition cut also has the higher least SJ
-    // (0.710 against 0.677, measured). The smoother is a local optimiser that searches only
-    // nodes scoring below target_min, so optimising one metric can land on a better optimum of
-    // another.
-    CHECK(cond.max_condition < sj.max_condition);
-    CHECK(cond.n_hex == sj.n_hex);  // the metric moves nodes; it changes no topology here
+    cut_case<NoCgal>(public_case(c));
+  }
+}
+
+TEST_CASE("shared: policies: the second metric changes the public cases' cut the expected way") {
+  HEXCUT_NEEDS_SHARED("cases");
+  for (const char* c : {"block_corner", "through_hole", "sphere_pocket", "nut_chamfer"}) {
+    CAPTURE(c);
+    second_metric_changes_the_cut(public_case(c));
   }
 }

@@ -8,10 +8,13 @@
 #include <hexcut/Tool/ToolCheck.hh>
 #include <hexcut/Tool/ToolGenerators.hh>
 
+#include "../own_cases.hh"
+#include "../shared_data.hh"
 #include "../tool_fixtures.hh"
 
 #include <algorithm>
 #include <chrono>
+#include <functional>
 #include <cstdio>
 #include <cmath>
 #include <dirent.h>
@@ -286,48 +289,62 @@ TEST_CASE("cgal kernel: self-intersection") {
   CHECK_NOTHROW(check_tool_self_intersection(to_mesh(apart), "apart"));
 }
 
-TEST_CASE("cgal kernel: the shared case tools") {
-  const std::string root = std::string(HEXCUT_SHARED_DIR) + "/cases";
-  const std::vector<std::string> cases = hexcut_test::case_names(root);
-  if (cases.empty()) MESSAGE("no cases under " << root);
-  for (const auto& c : cases) {
+namespace {
+/// One case tool: it reads, passes the checks, and the kernel agrees with itself (times are
+/// printed, not asserted).
+void check_case_tool(const std::string& c, const std::function<ToolMesh()>& _read) {
+  const std::string path = c;
+  auto t0 = std::chrono::steady_clock::now();
+  ToolMesh m = _read();
+  const double t_read = ms_since(t0);
+  t0 = std::chrono::steady_clock::now();
+  CHECK_NOTHROW(check_tool(m, path));
+  const double t_check = ms_since(t0);
+  t0 = std::chrono::steady_clock::now();
+  const FeatureGraph g = build_feature_graph(m);
+  const double t_feat = ms_since(t0);
+  t0 = std::chrono::steady_clock::now();
+  CgalKernel k(m);
+  const double t_kernel = ms_since(t0);
+  t0 = std::chrono::steady_clock::now();
+  const auto self = CgalKernel::self_intersection(m);
+  const double t_self = ms_since(t0);
+  CHECK(!self);
+  const ToolReport r = inspect_tool(m);
+  CHECK(r.closed);
+  CHECK(r.manifold);
+  CHECK(r.oriented);
+  CHECK(r.volume > 0);
+  // the kernel agrees with itself: a point far outside, the closest point is on the surface
+  const Vec3 far = k.bbox_max() + Vec3(1, 1, 1);
+  CHECK(k.side(far) == 1);
+  const auto cl = k.closest(far);
+  CHECK(k.closest(cl.point).sq_dist < 1e-20);
+  std::size_t closed = 0;
+  for (const auto& cv : g.curves) closed += cv.closed;
+  MESSAGE(c << ": " << r.n_vertices << " vertices, " << r.n_faces << " faces, volume " << r.volume
+            << "; features(30 deg): " << g.n_feature_edges() << " edges, " << g.n_curves() << " curves ("
+            << closed << " closed), " << g.n_corners() << " corners, " << g.n_patches << " patches"
+            << "; ms: read " << t_read << ", check " << t_check << ", features " << t_feat
+            << ", kernel build " << t_kernel << ", self-intersection " << t_self);
+}
+}  // namespace
+
+TEST_CASE("cgal kernel: the own case tools") {
+  for (const auto& oc : hexcut_test::own_cases()) {
+    CAPTURE(oc.name);
+    check_case_tool(oc.name, [&] { return to_mesh(oc.tool); });
+  }
+}
+
+TEST_CASE("shared: cgal kernel: the public case tools") {
+  HEXCUT_NEEDS_SHARED("cases");
+  const std::string root = hexcut_test::shared_path("cases");
+  for (const auto& c : hexcut_test::case_names(root)) {
     const std::string path = root + "/" + c + "/tool.stl";
     if (FILE* f = std::fopen(path.c_str(), "rb")) std::fclose(f);
     else continue;
     CAPTURE(path);
-    auto t0 = std::chrono::steady_clock::now();
-    ReadToolInfo info;
-    ToolMesh m = read_tool(path, &info);
-    const double t_read = ms_since(t0);
-    t0 = std::chrono::steady_clock::now();
-    CHECK_NOTHROW(check_tool(m, path));
-    const double t_check = ms_since(t0);
-    t0 = std::chrono::steady_clock::now();
-    const FeatureGraph g = build_feature_graph(m);
-    const double t_feat = ms_since(t0);
-    t0 = std::chrono::steady_clock::now();
-    CgalKernel k(m);
-    const double t_kernel = ms_since(t0);
-    t0 = std::chrono::steady_clock::now();
-    const auto self = CgalKernel::self_intersection(m);
-    const double t_self = ms_since(t0);
-    CHECK(!self);
-    const ToolReport r = inspect_tool(m);
-    CHECK(r.closed);
-    CHECK(r.manifold);
-    CHECK(r.oriented);
-    CHECK(r.volume > 0);
-    // the kernel agrees with itself: a point far outside, the closest point is on the surface
-    const Vec3 far = k.bbox_max() + Vec3(1, 1, 1);
-    CHECK(k.side(far) == 1);
-    const auto cl = k.closest(far);
-    CHECK(k.closest(cl.point).sq_dist < 1e-20);
-    std::size_t closed = 0;
-    for (const auto& cv : g.curves) closed += cv.closed;
-    MESSAGE(c << ": " << r.n_vertices << " vertices, " << r.n_faces << " faces, volume " << r.volume
-              << "; features(30 deg): " << g.n_feature_edges() << " edges, " << g.n_curves() << " curves ("
-              << closed << " closed), " << g.n_corners() << " corners, " << g.n_patches << " patches"
-              << "; ms: read " << t_read << ", check " << t_check << ", features " << t_feat
-              << ", kernel build " << t_kernel << ", self-intersection " << t_self);
+    check_case_tool(c, [&] { return read_tool(path); });
   }
 }

@@ -8,6 +8,7 @@
 #include <hexcut/Tool/ReadTool.hh>
 #include <hexcut/hexcut.hh>
 
+#include "../own_cases.hh"
 #include "../tool_fixtures.hh"
 
 #include <cmath>
@@ -26,11 +27,6 @@ double stage_count(const CutReport& _r, const std::string& _stage, const std::st
 }
 
 Vec3 dir_deg(double _deg) { return Vec3(std::cos(_deg * M_PI / 180.0), std::sin(_deg * M_PI / 180.0), 0.0); }
-
-bool readable(const std::string& _p) {
-  if (FILE* f = std::fopen(_p.c_str(), "rb")) { std::fclose(f); return true; }
-  return false;
-}
 
 struct Cut {
   CutReport report;
@@ -62,18 +58,14 @@ TEST_CASE("constants: a junction is narrow when the sine of its angle is below t
 }
 
 TEST_CASE("constants: the inner node at a running-out chamfer may leave the sharp edge by near_boundary_tol") {
-  // The public nut_chamfer case: the cone chamfer's intersection lines run out along the nut's
+  // The nut_chamfer case (own_cases.hh): the cone chamfer's intersection lines run out along the nut's
   // vertical edges at 10-17 degrees. With the slack the cut needs no relaxation and its worst
   // hex is 0.2837 (measured); held on the edge (slack 0), the pillow hexes there flatten to
   // 0.049 (measured with relaxation for poor hexes off), and the `loosen` step the relaxation
   // then takes for them, which grants the same slack node by node, gets back only to 0.193.
-  const std::string dir = std::string(HEXCUT_SHARED_DIR) + "/cases/nut_chamfer";
-  if (!readable(dir + "/mesh.vtk")) {
-    MESSAGE("nut_chamfer not found under " << dir);
-    return;
-  }
-  const MeshData d = read_mesh(dir + "/mesh.vtk");
-  const ToolMesh tool = read_tool(dir + "/tool.stl");
+  const hexcut_test::OwnCase nut = hexcut_test::own_nut_chamfer();
+  const MeshData& d = nut.mesh;
+  const ToolMesh tool = hexcut_test::to_mesh(nut.tool);
   CutOptions o;
   Cut with = cut(d, tool, o);
   CHECK(with.report.valid);
@@ -92,23 +84,21 @@ TEST_CASE("constants: the inner node at a running-out chamfer may leave the shar
   CHECK(without.quality.min > bare.quality.min + 0.1);
 }
 
-/// One of the public cases under ../shared/cases, or nothing when they are not there.
-static bool read_case(const std::string& _name, MeshData& _d, ToolMesh& _tool) {
-  const std::string dir = std::string(HEXCUT_SHARED_DIR) + "/cases/" + _name;
-  if (!readable(dir + "/mesh.vtk")) return false;
-  _d = read_mesh(dir + "/mesh.vtk");
-  _tool = read_tool(dir + "/tool.stl");
-  return true;
+/// The project's own block_corner (own_cases.hh).
+static void read_case(MeshData& _d, ToolMesh& _tool) {
+  const hexcut_test::OwnCase c = hexcut_test::own_block_corner();
+  _d = c.mesh;
+  _tool = hexcut_test::to_mesh(c.tool);
 }
 
 TEST_CASE("constants: point candidates reach the corners of the boundary cell that holds the point") {
   // The window must reach past the nearest corner (at most half a face diagonal, 0.71 h, away)
-  // to the far ones (a diagonal, 1.41 h): on the public block_corner case the best node for
+  // to the far ones (a diagonal, 1.41 h): on block_corner the best node for
   // the box's corners is not always the nearest one. Measured: SJ min 0.677 with the 1.5 h
   // window, 0.4965 with 0.7 h.
   MeshData d;
   ToolMesh tool;
-  if (!read_case("block_corner", d, tool)) { MESSAGE("block_corner not found"); return; }
+  read_case(d, tool);
   CutOptions o;
   o.throw_if_invalid = false;
   Cut wide = cut(d, tool, o);
@@ -126,7 +116,7 @@ TEST_CASE("constants: with no candidate in the window the nearest node within tw
   // not.
   MeshData d;
   ToolMesh tool;
-  if (!read_case("block_corner", d, tool)) { MESSAGE("block_corner not found"); return; }
+  read_case(d, tool);
   CutOptions o;
   o.throw_if_invalid = false;
   o.refinement.retry = false;  // the refined retry would hide what the first cut did

@@ -12,6 +12,7 @@
 #include <hexcut/Tool/ReadTool.hh>
 #include <hexcut/Tool/ToolGenerators.hh>
 
+#include "../own_cases.hh"
 #include "../tool_fixtures.hh"
 
 #include <algorithm>
@@ -70,14 +71,7 @@ std::vector<KernelPair>& tools() {
     named.emplace_back("two discs prism", to_mesh(make_outline_prism(two, 0.5, &mid)));
     named.emplace_back("teardrop prism", to_mesh(make_outline_prism(teardrop_outline(Vec3(0, 0, 0), 0.4, 1.0), 0.3)));
     named.emplace_back("rounded rectangle prism", to_mesh(make_outline_prism(rounded_rectangle_outline(2, 1, 0.25), 0.5)));
-    const std::string root = std::string(HEXCUT_SHARED_DIR) + "/cases";
-    const std::vector<std::string> cases = hexcut_test::case_names(root);
-    for (const auto& c : cases) {
-      const std::string path = root + "/" + c + "/tool.stl";
-      if (FILE* f = std::fopen(path.c_str(), "rb")) std::fclose(f);
-      else continue;
-      named.emplace_back("case " + c, read_tool(path));
-    }
+    for (const auto& oc : hexcut_test::own_cases()) named.emplace_back("case " + oc.name, to_mesh(oc.tool));
     std::vector<KernelPair> out;
     for (auto& nm : named) {
       KernelPair k;
