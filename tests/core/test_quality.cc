@@ -285,3 +285,52 @@ TEST_CASE("histogram like numpy.histogram") {
   const auto h4 = hexcut::histogram(v, 4, 0.0, 1.0);
   CHECK(h4 == std::vector<std::size_t>{3, 0, 0, 2});
 }
+
+// --- exact frame gradients (JacobianGradient.hh) -------------------------------------------------
+
+#include <hexcut/Quality/JacobianGradient.hh>
+#include <random>
+
+TEST_CASE("frame gradients: the values are Verdict's and the gradients the derivatives of them") {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> U(-0.3, 0.3);
+  int checked = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    Hex p = unit_cube();
+    for (auto& x : p) x += Vec3(U(rng), U(rng), U(rng));  // random, some inverted frames
+    std::array<double, 9> q;
+    ScaledJacobian::corner_values(p, q);
+    for (int node = 0; node < 8; ++node) {
+      const hexcut::FrameGradients fg = hexcut::frame_gradients(p, node);
+      REQUIRE_FALSE(fg.degenerate);
+      for (int f = 0; f < 9; ++f) {
+        CHECK(fg.q[f] == doctest::Approx(q[f]).epsilon(1e-12));
+        // central differences of the frame value along each axis
+        for (int k = 0; k < 3; ++k) {
+          const double e = 1e-6;
+          Hex a = p, b = p;
+          a[node][k] += e;
+          b[node][k] -= e;
+          std::array<double, 9> qa, qb;
+          ScaledJacobian::corner_values(a, qa);
+          ScaledJacobian::corner_values(b, qb);
+          const double fd = (qa[f] - qb[f]) / (2 * e);
+          CHECK(fg.g[f][k] == doctest::Approx(fd).epsilon(1e-5).scale(1.0));
+          ++checked;
+        }
+      }
+    }
+  }
+  CHECK(checked == 200 * 8 * 9 * 3);
+  // a corner frame does not see the nodes off its three edges; the centre frame sees all
+  const hexcut::FrameGradients g6 = hexcut::frame_gradients(unit_cube(), 6);
+  CHECK(g6.g[0].norm() == 0.0);  // corner 0's edges reach nodes 1, 3, 4
+  CHECK(g6.g[8].norm() == 0.0);  // a perfect cube is a maximum of the centre frame: no slope
+  Hex skew = unit_cube();
+  skew[6] += Vec3(0.2, -0.1, 0.05);
+  CHECK(hexcut::frame_gradients(skew, 6).g[8].norm() > 0.0);
+  // a collapsed edge is degenerate, as for Verdict
+  Hex flat = unit_cube();
+  flat[1] = flat[0];
+  CHECK(hexcut::frame_gradients(flat, 0).degenerate);
+}
