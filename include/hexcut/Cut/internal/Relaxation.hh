@@ -35,6 +35,10 @@ struct RelaxOptions {
   /// Sweeps of the untangling descent (ConstrainedSmootherT::untangle) before each step's
   /// smoothing, on the corner values below the acceptable score (0: none).
   int untangle_sweeps = 30;
+  /// Work bound of each step's smoothing: this many hex evaluations per hex it may change (a
+  /// plain smoothing of a cut spends a few hundred), so a step that cannot succeed ends in a
+  /// time that follows the region it repairs, not the whole mesh or the clock.
+  std::size_t evaluations_per_hex = 2000;
   template <class Quality>
   double acceptable_score_for() const { return acceptable ? *acceptable : acceptable_score<Quality>(); }
 };
@@ -122,7 +126,11 @@ public:
             if (!seen[c.idx()]) { seen[c.idx()] = 1; _region.push_back(c); }
       SmoothingOptions so = _so;
       so.target_min = 1.0;  // optimise every local node, not only those below the usual target
+      so.optimize_below = 1.0;
       so.strict_validity = true;  // see twisted hexes too
+      std::size_t n_local_hexes = 0;
+      for (std::size_t v = 0; v < local.size(); ++v) if (local[v]) n_local_hexes += m_.vertex_cells(VertexHandle(int(v))).size();
+      so.max_evaluations = _o.evaluations_per_hex * std::max<std::size_t>(n_local_hexes, 8);
       // untangle first (it may trade one hex for two), and if that leaves more hexes unusable
       // than the step found, the step again from the same start with max-min moves only,
       // which never make a valid hex invalid

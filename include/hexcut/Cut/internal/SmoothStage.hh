@@ -11,8 +11,9 @@ namespace internal {
 
 /// Max-min moves alone keep every valid hex valid but stall where an inverted hex needs a
 /// neighbour to give a little; untangling first (a move may trade one hex for two), then the
-/// max-min moves, frees those. Neither is better on every cut: both run, and the result with
-/// fewer hexes inverted, twisted or inside the tool, then the higher minimum, stays.
+/// max-min moves, frees those. When the max-min moves leave a hex inverted, twisted or inside
+/// the tool, the untangling start runs too, and the result with fewer such hexes, then the
+/// higher minimum, stays.
 template <class Ctx>
 void smooth_changed_region(Ctx& _c) {
   using Mesh = std::remove_reference_t<decltype(_c.mesh)>;
@@ -31,10 +32,13 @@ void smooth_changed_region(Ctx& _c) {
     };
     std::size_t untangled = 0;
     auto r = smooth_with(false, untangled);
-    if (o.smoothing.untangle_sweeps > 0) {
-      // judged as the result is: hexes inverted, twisted or inside the tool, then the minimum
-      auto score = [&] { return std::make_pair(check_result(m, _c.tk(), _c.region).bad_cells().size(), _c.cells_quality(_c.region).min); };
-      const auto plain = score();
+    // judged as the result is: hexes inverted, twisted or inside the tool, then the minimum
+    auto score = [&] { return std::make_pair(check_result(m, _c.tk(), _c.region).bad_cells().size(), _c.cells_quality(_c.region).min); };
+    const auto plain = score();
+    // the other strategy only where the max-min moves left an unusable hex: they never make a
+    // valid hex invalid, so a valid result cannot be bettered in kind, and the second run
+    // would double the stage's time for a little on the minimum
+    if (o.smoothing.untangle_sweeps > 0 && plain.first > 0) {
       const std::vector<Vec3> plain_points = m.points();
       std::vector<NodeConstraint> plain_constraint = constraint;
       for (VertexHandle v : m.vertices()) m.set_point(v, start_points[v.idx()]);

@@ -11,17 +11,28 @@
 #include <hexcut/Core/Parallel.hh>
 #include <hexcut/Cut/internal/BoundaryModel.hh>
 #include <hexcut/Cut/internal/Nages.hh>
+#include <hexcut/Quality/JacobianGradient.hh>
 #include <hexcut/Quality/QualityMetric.hh>
 #include <hexcut/Quality/Validity.hh>
+#include <Eigen/Dense>
 #include <chrono>
 #include <cmath>
+#include <type_traits>
 
 namespace hexcut {
 
 /// Quality thresholds here are scores (QualityMetric.hh): 1 best, negative inverted.
 struct SmoothingOptions {
   int max_sweeps = 40;
-  double target_min = 0.6;   ///< pattern search runs on nodes whose local minimum is below this
+  /// Nodes whose local minimum (the least score of their hexes) is below this get Newton steps
+  /// on the soft minimum of their hexes' frames (every node that can still gain, not only the
+  /// poor ones: a hex above the smoother's target may still be lifted, and its neighbours with it).
+  double optimize_below = 0.95;
+  int newton_steps = 4;       ///< per node and sweep, while each is accepted
+  /// Sharpness of the soft minimum, exp(-k q) summed over the frames: at 16 a frame 0.05 above
+  /// the worst weighs half as much, so the step serves the worst frames and not only the worst one.
+  double softmin_k = 16.0;
+  double target_min = 0.6;   ///< the pattern search (the fallback of the Newton steps) runs on nodes whose local minimum is below this
   double max_seconds = 20.0;
   double average_floor = 0.5; ///< hexes above max(this, the region's minimum) may trade minimum for average
   double min_gain = 1e-4;     ///< a sweep that lifts the region's minimum by less than this ...
@@ -33,6 +44,11 @@ struct SmoothingOptions {
   /// Judge hexes also by det J sampled inside them (slower; the validity fallback uses it on
   /// the few hexes it repairs, where a twisted hex must be seen).
   bool strict_validity = false;
+  /// Work bound: the sweeps stop once this many hex evaluations were spent (0: none). The
+  /// relaxation sets it in proportion to the hexes it repairs, so a step that cannot succeed
+  /// ends in a time that follows the changed region, whatever the machine (evaluations, not
+  /// seconds, so the result does not depend on the machine's speed or load).
+  std::size_t max_evaluations = 0;
   /// Before the max-min moves: sweeps of untangle() on corner values below untangle_target.
   int untangle_sweeps = 30;
   double untangle_target = 0.2;
@@ -50,6 +66,8 @@ struct SmoothingResult {
   int sweeps = 0;
   std::size_t n_active = 0, moves = 0;
   double min_before = 0, min_after = 0;
+  std::size_t evaluations = 0;  ///< hex evaluations of the accept tests
+  bool out_of_budget = false;   ///< stopped by SmoothingOptions::max_evaluations
 };
 
 template <class Mesh, class ToolKernel, class BKernel, class Quality = ScaledJacobian>
@@ -129,17 +147,19 @@ public:
 
   /// The hex's score (QualityMetric.hh): higher is better whatever the metric, and a collapsed
   /// edge is worse than any valid hex.
-  double cell_quality(const std::array<Vec3, 8>& _p) const {
-    double q = hex_score<Quality>(_p);
+  double cell_quality(CellHandle _c) const {
+    const auto p = m_.cell_points(_c);
+    double q = hex_score<Quality>(p);
     // strict: also the least normalised det J sampled inside (27 points and one subdivision,
     // Validity.hh), so a hex folded between the nine points reads as inverted and gets fixed
-    if (strict_ && q > 0) q = std::min(q, hex_validity(_p, 1).min_sampled);
+    if (strict_ && q > 0 && q < strict_below) q = std::min(q, hex_validity(p, 1).min_sampled);
     return q;
   }
   std::pair<double, double> local(VertexHandle _v) const {
     double mn = 1e300, sum = 0;
+    if (std::size_t(_v.idx()) < evals_.size()) evals_[_v.idx()] += m_.vertex_cells(_v).size();
     for (CellHandle c : m_.vertex_cells(_v)) {
-      double q = cell_quality(m_.cell_points(c));
+      double q = cell_quality(c);
       mn = std::min(mn, q);
       sum += q;
     }
@@ -159,7 +179,7 @@ public:
     region_.clear();
     for (int v : nodes)
       for (CellHandle c : m_.vertex_cells(VertexHandle(v)))
-        if (cell_q_[c.idx()] > 1.5) { cell_q_[c.idx()] = cell_quality(m_.cell_points(c)); region_.push_back(c); }
+        if (cell_q_[c.idx()] > 1.5) { cell_q_[c.idx()] = cell_quality(c); region_.push_back(c); }
     R.min_before = region_stats().min;
     // Colour the nodes so that no two of one colour share a hex: a colour's nodes then move
     // independently, in parallel, with the same result for any thread count (greedy colouring
@@ -183,6 +203,9 @@ public:
     std::vector<unsigned char> dirty(m_.n_vertices(), 0), next(m_.n_vertices(), 0);
     std::vector<std::size_t> moved(m_.n_vertices(), 0);
     for (int v : nodes) dirty[v] = 1;
+    // hex evaluations per node, summed between sweeps (each node's own count: no race, and the
+    // same total for any thread count)
+    evals_.assign(m_.n_vertices(), 0);
     RegionStats prev = region_stats();
     for (int sweep = 0; sweep < _o.max_sweeps; ++sweep) {
       floor_ = std::max(_o.average_floor, prev.min);
@@ -209,8 +232,11 @@ public:
       prev = now;
       if (stalled) break;
       if (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > _o.max_seconds) break;
+      if (_o.max_evaluations && evaluations() > _o.max_evaluations) { R.out_of_budget = true; break; }
     }
     R.min_after = region_stats().min;
+    R.evaluations = evaluations();
+    evals_.clear();
     return R;
   }
 
@@ -222,41 +248,32 @@ public:
   std::size_t untangle(const SmoothingOptions& _o, double _tau, int _sweeps) {
     const std::vector<int> nodes = movable_nodes();
     begin(_o);
-    // per corner det J over the cube of the hex's mean edge length: unlike the scaled
-    // Jacobian it does not saturate at -1 deep in a tangle, so the descent has a slope there
-    auto penalty = [&](VertexHandle _v) {
-      double e = 0;
-      for (CellHandle c : m_.vertex_cells(_v)) {
-        const auto p = m_.cell_points(c);
-        std::array<double, 8> det;
-        double len = 0;
-        for (int i = 0; i < 8; ++i) {
-          const int* k = detail::sj_corner[i];
-          const Vec3 a = p[k[1]] - p[k[0]], b = p[k[2]] - p[k[0]], d = p[k[3]] - p[k[0]];
-          det[i] = a.dot(b.cross(d));
-          len += a.norm() + b.norm() + d.norm();
-        }
-        len /= 24.0;
-        const double l3 = len * len * len;
-        if (!(l3 > 0)) { e += 1.0 + _tau * _tau; continue; }
-        for (double x : det) {
-          const double g = _tau - x / l3;
-          if (g > 0) e += g * g;
-        }
-      }
-      return e;
-    };
-    std::size_t moves = 0;
+    // Only nodes next to a move of the previous sweep are visited again (as in run()).
+    std::vector<unsigned char> dirty(m_.n_vertices(), 0), next(m_.n_vertices(), 0);
+    for (int v : nodes) dirty[v] = 1;
+    std::size_t moves = 0, evaluations = 0;
     for (int sweep = 0; sweep < _sweeps; ++sweep) {
       std::size_t moved = 0;
       for (int v : nodes) {
+        if (!dirty[v]) continue;
         VertexHandle vh(v);
-        const double e0 = penalty(vh);
+        Vec3 g;
+        const double e0 = untangle_penalty(vh, _tau, &g);
+        evaluations += m_.vertex_cells(vh).size();
         if (!(e0 > 0) || m_.vertex_edges(vh).empty()) continue;
-        moved += descend_step(v, mean_edge_length(vh), e0, penalty, [&] { return penalty(vh) < e0 - 1e-12; });
+        const bool ok = step_along(v, mean_edge_length(vh), g, [&] {
+          evaluations += m_.vertex_cells(vh).size();
+          return untangle_penalty(vh, _tau) < e0 - 1e-12;
+        });
+        if (!ok) continue;
+        ++moved;
+        next[v] = 1;
+        for (EdgeHandle e : m_.vertex_edges(vh)) next[m_.edge_other(e, vh).idx()] = 1;
       }
+      dirty.swap(next);
+      std::fill(next.begin(), next.end(), 0);
       moves += moved;
-      if (moved == 0) break;
+      if (moved == 0 || (_o.max_evaluations && evaluations > _o.max_evaluations)) break;
     }
     return moves;
   }
@@ -299,7 +316,7 @@ private:
   }
   /// Node v moved for good: refresh the cached quality of its hexes.
   void accept(VertexHandle _v) {
-    for (CellHandle c : m_.vertex_cells(_v)) cell_q_[c.idx()] = cell_quality(m_.cell_points(c));
+    for (CellHandle c : m_.vertex_cells(_v)) cell_q_[c.idx()] = cell_quality(c);
   }
   /// Tries a candidate position; keeps it if the local minimum does not drop and it improves.
   bool try_move(int _v, const Vec3& _raw, std::pair<double, double>& _cur) {
@@ -349,6 +366,98 @@ private:
       return true;
     });
   }
+  /// One damped Newton step of node _v on the soft minimum of its hexes' frames, E(x) = sum
+  /// exp(-k (q_f(x) - m)) (m: the node's local minimum, for scale), with the exact frame
+  /// gradients (JacobianGradient.hh) and the Gauss-Newton Hessian sum k^2 w g g^T, which is
+  /// positive semi-definite (so the step descends) and ignores only the frames' own curvature.
+  /// The step, at most half the node's mean edge length, is tried whole, halved and quartered,
+  /// each put back on the node's constraint; try_move() keeps the first that does not lower the
+  /// local minimum and betters it or the sum.
+  bool newton(int _v, double _len, std::pair<double, double>& _cur, double _k) {
+    VertexHandle vh(_v);
+    const auto& cells = m_.vertex_cells(vh);
+    Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
+    Vec3 G = Vec3::Zero();
+    const double m0 = _cur.first;
+    for (CellHandle c : cells) {
+      const auto& cv = m_.cell_vertices(c);
+      int l = 0;
+      while (l < 8 && cv[l] != vh) ++l;
+      if (l == 8) continue;
+      const FrameGradients fg = frame_gradients(m_.cell_points(c), l);
+      for (int f = 0; f < 9; ++f) {
+        const double w = std::exp(std::min(-_k * (fg.q[f] - m0), 60.0));
+        G -= (_k * w) * fg.g[f];
+        H += (_k * _k * w) * (fg.g[f] * fg.g[f].transpose());
+      }
+    }
+    if (!G.allFinite() || !(G.norm() > 0)) return false;
+    const double mu = 1e-6 * H.trace() + 1e-300;
+    Vec3 d = -(H + mu * Eigen::Matrix3d::Identity()).ldlt().solve(G);
+    if (!d.allFinite() || d.dot(G) >= 0) d = -G;  // never uphill
+    const double dl = d.norm(), cap = 0.5 * _len;
+    if (!(dl > 0)) return false;
+    if (dl > cap) d *= cap / dl;
+    const Vec3 x = m_.point(vh);
+    for (double a : {1.0, 0.5, 0.25})
+      if (try_move(_v, x + a * d, _cur)) return true;
+    return false;
+  }
+  /// The untangling penalty of node _v's hexes: the sum over their corners of
+  /// max(0, _tau - det J / l^3)^2 (l: the hex's mean edge length). Per corner det J over the
+  /// cube of the edge length, unlike the scaled Jacobian, does not saturate at -1 deep in a
+  /// tangle, so the descent has a slope there. `_grad`: its gradient with respect to the node,
+  /// exact but for l, held fixed (it only scales the slope).
+  double untangle_penalty(VertexHandle _v, double _tau, Vec3* _grad = nullptr) const {
+    double e = 0;
+    if (_grad) _grad->setZero();
+    for (CellHandle c : m_.vertex_cells(_v)) {
+      const auto p = m_.cell_points(c);
+      const auto& cv = m_.cell_vertices(c);
+      int l = 0;
+      while (l < 8 && cv[l] != _v) ++l;
+      Vec3 fr[8][3];
+      double det[8], len = 0;
+      for (int i = 0; i < 8; ++i) {
+        const int* k = detail::sj_corner[i];
+        for (int x = 0; x < 3; ++x) fr[i][x] = p[k[1 + x]] - p[k[0]];
+        det[i] = fr[i][0].dot(fr[i][1].cross(fr[i][2]));
+        len += fr[i][0].norm() + fr[i][1].norm() + fr[i][2].norm();
+      }
+      len /= 24.0;
+      const double l3 = len * len * len;
+      if (!(l3 > 0)) { e += 1.0 + _tau * _tau; continue; }
+      for (int i = 0; i < 8; ++i) {
+        const double g = _tau - det[i] / l3;
+        if (!(g > 0)) continue;
+        e += g * g;
+        if (!_grad || l == 8) continue;
+        const Vec3 dd[3] = {fr[i][1].cross(fr[i][2]), fr[i][2].cross(fr[i][0]), fr[i][0].cross(fr[i][1])};
+        for (int x = 0; x < 3; ++x) *_grad -= (2.0 * g / l3) * detail::frame_coefficient(i, x, l) * dd[x];
+      }
+    }
+    return e;
+  }
+  /// A projected step of node _v down the gradient `_g`, tried at 0.3, 0.1, 0.03 and 0.01 `_len`,
+  /// each put back on the node's constraint and within its travel bound; the first position
+  /// `_keep()` accepts (asked with the node moved there) stays.
+  template <class Keep>
+  bool step_along(int _v, double _len, const Vec3& _g, Keep&& _keep) {
+    VertexHandle vh(_v);
+    const Vec3 x = m_.point(vh);
+    const double gn = _g.norm();
+    if (!(gn > 0) || !std::isfinite(gn)) return false;
+    for (double a : {0.3, 0.1, 0.03, 0.01}) {
+      NodeConstraint c = c_[_v];
+      int face = -1;
+      Vec3 p = project(_v, x - (a * _len / gn) * _g, c, &face);
+      if (!p.allFinite() || (p - start_[_v]).squaredNorm() > max_travel_sq_) continue;
+      m_.set_point(vh, p);
+      if (_keep()) { c_[_v] = c; hint_face_[_v] = face; return true; }
+      m_.set_point(vh, x);
+    }
+    return false;
+  }
   /// One projected gradient step of node _v on `_energy` (central differences, step 1e-3
   /// `_len`), tried at 0.3, 0.1, 0.03 and 0.01 `_len` along the descent direction, each put
   /// back on the node's constraint and within its travel bound; the first position
@@ -370,18 +479,7 @@ private:
       g[k] = (ep - em) / (2 * eps);
     }
     m_.set_point(vh, x);
-    const double gn = g.norm();
-    if (!(gn > 0) || !std::isfinite(gn)) return false;
-    for (double a : {0.3, 0.1, 0.03, 0.01}) {
-      NodeConstraint c = c_[_v];
-      int face = -1;
-      Vec3 p = project(_v, x - (a * _len / gn) * g, c, &face);
-      if (!p.allFinite() || (p - start_[_v]).squaredNorm() > max_travel_sq_) continue;
-      m_.set_point(vh, p);
-      if (_keep()) { c_[_v] = c; hint_face_[_v] = face; return true; }
-      m_.set_point(vh, x);
-    }
-    return false;
+    return step_along(_v, _len, g, _keep);
   }
   /// The active nodes that may move: not fixed, in at least one hex.
   std::vector<int> movable_nodes() const {
@@ -422,10 +520,15 @@ private:
     Vec3 x = m_.point(vh);
     if (try_move(_v, avg, cur)) ++moved;
     else if (try_move(_v, 0.5 * (x + avg), cur)) ++moved;
-    if (cur.first >= _o.target_min) return moved;
-    for (int it = 0; it < 3; ++it)
-      if (descend(_v, len, cur)) ++moved;
+    constexpr bool exact_gradients = std::is_same_v<Quality, ScaledJacobian>;
+    if (cur.first >= (exact_gradients ? std::max(_o.optimize_below, _o.target_min) : _o.target_min)) return moved;
+    int stepped = 0;
+    for (int it = 0; it < (exact_gradients ? _o.newton_steps : 3); ++it, ++stepped)
+      if (exact_gradients ? newton(_v, len, cur, _o.softmin_k) : descend(_v, len, cur)) ++moved;
       else break;
+    // the pattern search, for the poor nodes the smooth model could not move (a kink of the
+    // minimum where two frames pull opposite ways)
+    if (cur.first >= _o.target_min || (exact_gradients && stepped > 0)) return moved;
     // pattern search on the local minimum
     double step = 0.25 * len;
     static const Vec3 dirs[6] = {Vec3(1, 0, 0), Vec3(-1, 0, 0), Vec3(0, 1, 0), Vec3(0, -1, 0), Vec3(0, 0, 1), Vec3(0, 0, -1)};
@@ -442,6 +545,16 @@ private:
   double floor_ = 1e300;  ///< local minimum above which moves may favour the average
   std::vector<Vec3> start_;     ///< where each node was when the smoothing started
   bool strict_ = false;
+  /// Strict validity samples inside only the hexes scoring below this at the nine points: a
+  /// hex that far from flat at all its corners and its centre is not seen to fold between them
+  /// (the final check certifies every hex of the region anyway).
+  static constexpr double strict_below = 0.5;
+  mutable std::vector<std::size_t> evals_;  ///< per node: hex evaluations spent on it in run()
+  std::size_t evaluations() const {
+    std::size_t n = 0;
+    for (std::size_t e : evals_) n += e;
+    return n;
+  }
   double max_travel_sq_ = 1e300;
   std::vector<int> hint_face_;  ///< per node: the face of its current point on its patch, or -1
   std::vector<double> cell_q_;  ///< per cell: its current quality (region hexes only)
