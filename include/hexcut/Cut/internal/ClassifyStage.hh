@@ -4,6 +4,7 @@
 /// deeper than delete_depth, unless the hex holds a thin wall), the cut surface Q between the
 /// kept and the deleted hexes, and the cuts that end here (no hex goes, whole components go, a
 /// tool part the nodes cannot see).
+#include <hexcut/Cut/internal/BoundarySide.hh>
 #include <hexcut/Cut/internal/CutContext.hh>
 #include <hexcut/Cut/internal/ReportStage.hh>
 #include <cmath>
@@ -133,7 +134,10 @@ bool ends_before_matching(Ctx& _c) {
     return true;
   }
   const auto& tk = _c.tk();
-  _c.surface = build_cut_surface(_c.mesh, _c.boundary, _c.removed(), [&](const Vec3& p) { return tk.inside(p); });
+  const BoundarySideT<std::remove_reference_t<decltype(_c.mesh)>, typename Ctx::Kernel> bside(
+      _c.mesh, _c.boundary, tk, _c.options.delete_depth * _c.h());
+  _c.surface = build_cut_surface(_c.mesh, _c.boundary, _c.removed(),
+                                 [&](const Vec3& _p, std::size_t _bi) { return bside.removed(_p, _bi); });
   if (!_c.surface.empty()) return false;
   if (_c.n_removed > 0) {
     // The hexes to go meet no hex that stays: whole components of the mesh lie inside the

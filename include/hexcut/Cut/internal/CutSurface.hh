@@ -1,8 +1,8 @@
 #pragma once
 /// \file CutSurface.hh
 /// The quads that become the new boundary (the paper's Q): faces between a kept and a deleted
-/// hex, and input boundary faces of kept hexes whose centre lies inside the tool (a shallow cut,
-/// like a chamfer, that deletes no hex). Each quad is oriented outward from its kept hex. The
+/// hex, and input boundary faces of kept hexes whose centre the tool removes (a shallow cut,
+/// like a chamfer, that deletes no hex; `_removed(centre, boundary face index)`, BoundarySide.hh). Each quad is oriented outward from its kept hex. The
 /// rim is where Q meets the untouched boundary: those nodes end on the intersection lines.
 #include <hexcut/Cut/internal/BoundaryModel.hh>
 #include <unordered_map>
@@ -28,9 +28,9 @@ struct CutSurface {
   bool empty() const { return quads.empty(); }
 };
 
-template <class Mesh, class Inside>
+template <class Mesh, class Removed>
 CutSurface build_cut_surface(const Mesh& _m, const BoundaryModelT<Mesh>& _bm, const std::vector<unsigned char>& _remove,
-                             Inside&& _inside) {
+                             Removed&& _removed) {
   CutSurface Q;
   constexpr auto LF = Mesh::hex_faces();
   for (CellHandle c : _m.cells()) {
@@ -46,7 +46,7 @@ CutSurface build_cut_surface(const Mesh& _m, const BoundaryModelT<Mesh>& _bm, co
         bi = _bm.bface_index(f);
         Vec3 cen(0, 0, 0);
         for (auto v : _m.face_vertices(f)) cen += _m.point(v) / 4.0;
-        if (!_inside(cen)) continue;
+        if (bi < 0 || !_removed(cen, std::size_t(bi))) continue;
       }
       std::array<VertexHandle, 4> q;
       for (int i = 0; i < 4; ++i) q[i] = _m.cell_vertices(c)[LF[l][i]];

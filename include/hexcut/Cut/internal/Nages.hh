@@ -11,6 +11,7 @@
 /// Every point records the mesh element it came from, for point matching.
 #include <hexcut/Geometry/BSpline.hh>
 #include <hexcut/Cut/internal/BoundaryModel.hh>
+#include <hexcut/Cut/internal/BoundarySide.hh>
 #include <hexcut/Geometry/Curve.hh>
 #include <hexcut/Tool/FeatureGraph.hh>
 #include <algorithm>
@@ -258,11 +259,14 @@ inline void split_lines_at_edge_ends(Nages& _N, double _dist) {
 /// Computes the NAGES. `_tool_kernel` answers queries on the tool (patches set from `_fg`),
 /// `_mesh_kernel` on the mesh boundary surface `_bm.surface`. `_gap_close` (x h): dangling
 /// ends of intersection lines closer than this are joined (see below). `_point_merge` (x h):
-/// points nearer than this are one (the tolerance an exact point is held to).
+/// points nearer than this are one (the tolerance an exact point is held to). `_on_band` (x h):
+/// boundary within this of the tool lies *on* it, and is removed only where the material just
+/// beneath it is inside the tool (the depth at which classification deletes a node,
+/// CutOptions::delete_depth, so the two stages answer alike).
 template <class Mesh, class ToolKernel, class MeshKernel>
 Nages compute_nages(const Mesh& _m, const BoundaryModelT<Mesh>& _bm, const ToolMesh& _tool, const FeatureGraph& _fg,
                     const ToolKernel& _tool_kernel, const MeshKernel& _mesh_kernel, double _gap_close = 0.5,
-                    double _point_merge = 0.05) {
+                    double _point_merge = 0.05, double _on_band = 0.05) {
   Nages N;
   const double h = _bm.h;
   const double tol = 1e-7 * h;
@@ -294,24 +298,25 @@ Nages compute_nages(const Mesh& _m, const BoundaryModelT<Mesh>& _bm, const ToolM
 
   // ---- il: tool surface x mesh boundary triangles ----
   // A piece of tool surface x mesh boundary is a new line only where it separates kept
-  // boundary (strictly outside the tool) from removed boundary (inside or on the tool). A tool
-  // face coplanar with the mesh boundary also meets the boundary faces along their edges
-  // (the sharp edge of the mesh, a grid line) and there both sides are removed: no new line.
-  const double side_step = 0.01 * h, on_tol = 1e-6 * h;
-  auto outside_strictly = [&](const Vec3& _p) {
-    return _tool_kernel.side(_p) > 0 && !_tool_kernel.within(_p, on_tol);
-  };
+  // boundary from removed boundary (BoundarySide.hh: boundary on the tool is removed only where
+  // the material beneath it is inside the tool). So a coplanar tool face meeting the boundary
+  // faces along their edges (a grid line, a sharp edge) makes no line there, and neither does
+  // a tool that follows the boundary within the band (the re-cut of a cut's own output).
+  const double side_step = 0.01 * h;
+  const BoundarySideT<Mesh, ToolKernel> bside(_m, _bm, _tool_kernel, _on_band * h);
   auto separates = [&](const Vec3& _p, const Vec3& _q, std::size_t _bi) {
     const Vec3 m = 0.5 * (_p + _q);
     Vec3 d = (_q - _p).cross(_bm.normal[_bi]);
     if (d.norm() <= 0) return true;
     d *= side_step / d.norm();
-    bool out = false, in = false;
+    bool kept = false, removed = false;
     for (const Vec3& x : {Vec3(m + d), Vec3(m - d)}) {
-      const Vec3 y = _mesh_kernel.closest(x).point;  // back on the mesh boundary
-      (outside_strictly(y) ? out : in) = true;
+      const auto y = _mesh_kernel.closest(x);  // back on the mesh boundary
+      const int bf = y.face >= 0 ? _bm.surface_face_bface[std::size_t(y.face)] : -1;
+      const std::size_t bj = bf >= 0 ? std::size_t(bf) : _bi;
+      (bside.removed(y.point, bj) ? removed : kept) = true;
     }
-    return out && in;
+    return kept && removed;
   };
   struct Seg { int a, b; int tool_patch, mesh_patch, bface; };
   std::vector<Seg> segs;

@@ -10,7 +10,8 @@ template <class Ctx>
 void generate_nages(Ctx& _c) {
   _c.timed("nages", [&](StageReport& st) {
     const CutOptions& o = _c.options;
-    _c.nages = compute_nages(_c.mesh, _c.boundary, _c.tool, _c.features, _c.tk(), _c.bk(), o.nages_gap_close, o.nages_point_merge);
+    _c.nages = compute_nages(_c.mesh, _c.boundary, _c.tool, _c.features, _c.tk(), _c.bk(), o.nages_gap_close, o.nages_point_merge,
+                             o.delete_depth);
     CutReport& r = _c.report;
     const Nages& N = _c.nages;
     r.nages_gp = N.count(NagesKind::gp);
