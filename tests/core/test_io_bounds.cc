@@ -1,0 +1,236 @@
+// The readers' bounds and the writers' scratch files (issue 27): Exodus dimensions, counts and
+// data checked against the file before anything is allocated, and never a line printed by the
+// netCDF or Exodus libraries; deck *INCLUDEs inside the deck's folder only; set, surface and
+// data-block amplification refused; scratch files created exclusively, whatever is planted at
+// the names a writer may try.
+#include <doctest/doctest.h>
+
+#include <hexcut/Core/Generators.hh>
+#include <hexcut/Core/HexMeshIO.hh>
+#include <hexcut/Cut/internal/BoundaryModel.hh>
+#include <hexcut/IO/ReadMesh.hh>
+
+#include <cstdio>
+#include <fcntl.h>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <random>
+#include <sstream>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+#if defined(HEXCUT_WITH_EXODUS)
+#include <netcdf.h>
+#endif
+
+namespace fs = std::filesystem;
+using hexcut::IoError;
+using hexcut::MeshData;
+
+namespace {
+
+fs::path bounds_dir() {
+  struct Dir {
+    fs::path path;
+    Dir() {
+      std::random_device rd;
+      path = fs::temp_directory_path() / ("hexcut_test_bounds_" + std::to_string(rd()));
+      fs::create_directories(path);
+    }
+    ~Dir() {
+      std::error_code ec;
+      fs::remove_all(path, ec);
+    }
+  };
+  static Dir dir;
+  return dir.path;
+}
+std::string at(const std::string& _name) { return (bounds_dir() / _name).string(); }
+std::string put(const std::string& _name, const std::string& _text) {
+  const std::string p = at(_name);
+  fs::create_directories(fs::path(p).parent_path());
+  std::ofstream(p, std::ios::binary) << _text;
+  return p;
+}
+std::string slurp(const std::string& _path) {
+  std::ifstream f(_path, std::ios::binary);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+/// The message of the IoError `_f` throws ("" when it throws none).
+std::string error_of(const std::function<void()>& _f) {
+  try {
+    _f();
+  } catch (const IoError& e) {
+    return e.what();
+  }
+  return "";
+}
+/// What `_f` writes on file descriptor 2 (C libraries print there, not on std::cerr).
+std::string stderr_of(const std::function<void()>& _f) {
+  const std::string p = at("stderr.txt");
+  std::fflush(stderr);
+  const int saved = ::dup(2);
+  const int fd = ::open(p.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+  ::dup2(fd, 2);
+  ::close(fd);
+  auto restore = [&] { std::fflush(stderr); ::dup2(saved, 2); ::close(saved); };
+  try {
+    _f();
+  } catch (...) {
+    restore();
+    throw;
+  }
+  restore();
+  return slurp(p);
+}
+/// Files in `_dir`, names only, sorted.
+std::vector<std::string> listing(const fs::path& _dir) {
+  std::vector<std::string> v;
+  for (const auto& e : fs::directory_iterator(_dir)) v.push_back(e.path().filename().string());
+  std::sort(v.begin(), v.end());
+  return v;
+}
+
+const char* const unit_cube_nodes = "*NODE\n1, 0, 0, 0\n2, 1, 0, 0\n3, 1, 1, 0\n4, 0, 1, 0\n5, 0, 0, 1\n6, 1, 0, 1\n7, 1, 1, 1\n8, 0, 1, 1\n";
+const char* const one_hex = "*ELEMENT, TYPE=C3D8, ELSET=EALL\n1, 1, 2, 3, 4, 5, 6, 7, 8\n";
+
+}  // namespace
+
+// --- Exodus ------------------------------------------------------------------------------------
+
+#if defined(HEXCUT_WITH_EXODUS)
+namespace {
+/// A small netCDF file in Exodus's layout, written with the netCDF API: `_dims` (name, length),
+/// then every variable of `_ints` and `_reals` (name, dimension names, values: none written when
+/// empty, which HDF5 then reads as fill), with elem_type HEX8 on connectK.
+struct NcVar {
+  std::string name;
+  std::vector<std::string> dims;
+  std::vector<long long> ints;
+  std::vector<double> reals;
+  bool real = false;
+};
+std::string write_nc(const std::string& _name, int _format, const std::vector<std::pair<std::string, std::size_t>>& _dims,
+                     const std::vector<NcVar>& _vars) {
+  const std::string p = at(_name);
+  int id = -1;
+  REQUIRE(nc_create(p.c_str(), _format | NC_CLOBBER, &id) == NC_NOERR);
+  std::map<std::string, int> dim;
+  for (const auto& [n, len] : _dims) REQUIRE(nc_def_dim(id, n.c_str(), len, &dim[n]) == NC_NOERR);
+  std::vector<int> ids;
+  for (const auto& v : _vars) {
+    std::vector<int> d;
+    for (const auto& n : v.dims) d.push_back(dim.at(n));
+    int vid = -1;
+    REQUIRE(nc_def_var(id, v.name.c_str(), v.real ? NC_DOUBLE : NC_INT, int(d.size()), d.data(), &vid) == NC_NOERR);
+    if (v.name.rfind("connect", 0) == 0) REQUIRE(nc_put_att_text(id, vid, "elem_type", 4, "HEX8") == NC_NOERR);
+    ids.push_back(vid);
+  }
+  REQUIRE(nc_enddef(id) == NC_NOERR);
+  for (std::size_t k = 0; k < _vars.size(); ++k) {
+    if (!_vars[k].ints.empty()) REQUIRE(nc_put_var_longlong(id, ids[k], _vars[k].ints.data()) == NC_NOERR);
+    if (!_vars[k].reals.empty()) REQUIRE(nc_put_var_double(id, ids[k], _vars[k].reals.data()) == NC_NOERR);
+  }
+  REQUIRE(nc_close(id) == NC_NOERR);
+  return p;
+}
+/// The unit cube as one HEX8 block, with `_connect_len` as its element count dimension.
+std::string cube_nc(const std::string& _name, int _format, std::size_t _nodes_dim = 8, std::size_t _connect_len = 1) {
+  const std::vector<double> x = {0, 1, 1, 0, 0, 1, 1, 0}, y = {0, 0, 1, 1, 0, 0, 1, 1}, z = {0, 0, 0, 0, 1, 1, 1, 1};
+  const bool data = _nodes_dim == 8 && _connect_len == 1;
+  std::vector<long long> conn = {1, 2, 3, 4, 5, 6, 7, 8};
+  return write_nc(_name, _format,
+                  {{"num_dim", 3}, {"num_nodes", _nodes_dim}, {"num_elem", 1}, {"num_el_blk", 1},
+                   {"num_el_in_blk1", _connect_len}, {"num_nod_per_el1", 8}},
+                  {{"coordx", {"num_nodes"}, {}, _nodes_dim == 8 ? x : std::vector<double>{}, true},
+                   {"coordy", {"num_nodes"}, {}, _nodes_dim == 8 ? y : std::vector<double>{}, true},
+                   {"coordz", {"num_nodes"}, {}, _nodes_dim == 8 ? z : std::vector<double>{}, true},
+                   {"eb_prop1", {"num_el_blk"}, {1}, {}, false},
+                   {"connect1", {"num_el_in_blk1", "num_nod_per_el1"}, data ? conn : std::vector<long long>{}, {}, false}});
+}
+}  // namespace
+
+TEST_CASE("io: Exodus through netCDF: the cube reads in every netCDF format") {
+  for (int format : {NC_CLASSIC_MODEL, NC_64BIT_OFFSET, NC_64BIT_DATA, NC_NETCDF4}) {
+    CAPTURE(format);
+    const std::string p = cube_nc("cube_" + std::to_string(format) + ".exo", format);
+    const MeshData m = hexcut::read_mesh(p);
+    CHECK(m.points.size() == 8);
+    REQUIRE(m.hexes.size() == 1);
+    CHECK(m.hexes[0] == std::array<int, 8>{0, 1, 2, 3, 4, 5, 6, 7});
+    CHECK(m.group_names.size() == 1);
+  }
+}
+
+TEST_CASE("io: Exodus dimensions beyond an int are refused before any read (once a SIGSEGV)") {
+  // netCDF-4 keeps a dimension of 2^32 + 5 without its data: the Exodus library's int count
+  // became 5 and its read of the whole variable overran the buffer
+  const std::string p = cube_nc("huge_block.exo", NC_NETCDF4, 8, (std::size_t(1) << 32) + 5);
+  std::string msg;
+  const std::string printed = stderr_of([&] { msg = error_of([&] { hexcut::read_mesh(p); }); });
+  CHECK(msg == p + ": dimension num_el_in_blk1: 4294967301 is too large (hexcut indexes with int)");
+  CHECK(printed == "");
+}
+
+TEST_CASE("io: Exodus data a file declares but cannot hold is refused before it is allocated") {
+  // 2^26 nodes declared, no coordinate written: HDF5 would read 1.5 GB of fill values
+  const std::string p = cube_nc("fill_nodes.exo", NC_NETCDF4, std::size_t(1) << 26, 1);
+  const std::string size = std::to_string(fs::file_size(p));
+  CHECK(error_of([&] { hexcut::read_mesh(p); }) ==
+        p + ": variable coordx: 536870912 bytes of data (67108864 values), more than the file's " + size + " bytes can hold");
+  // a classic file declaring blocks without their ids
+  const std::string q = write_nc("no_ids.exo", NC_64BIT_OFFSET, {{"num_dim", 3}, {"num_el_blk", 2147483647}}, {});
+  CHECK(error_of([&] { hexcut::read_mesh(q); }) ==
+        q + ": blocks: no variable eb_prop1 for the ids of the 2147483647 blocks of dimension num_el_blk");
+}
+
+TEST_CASE("io: a classic netCDF header is walked with every count bounded by the bytes left") {
+  // CDF-1, no records, a dimension list claiming 2^31 - 1 dimensions in a 16-byte file
+  const std::string p = put("lying_header.exo", std::string("CDF\x01\0\0\0\0\0\0\0\x0A\x7f\xff\xff\xff", 16));
+  CHECK(error_of([&] { hexcut::read_mesh(p); }) ==
+        p + ": header byte 16: bad netCDF header: dimension count 2147483647 cannot fit in the 0 bytes left");
+  const std::string q = put("not_netcdf.exo", "hello, world\n");
+  CHECK(error_of([&] { hexcut::read_mesh(q); }) == q + ": open: not an Exodus II file (neither netCDF classic nor netCDF-4/HDF5)");
+  const std::string r = put("short_hdf5.exo", std::string("\x89HDF", 4));
+  CHECK(error_of([&] { hexcut::read_mesh(r); }) == r + ": open: truncated netCDF-4 (HDF5) file");
+  const std::string e = put("empty.exo", "");
+  CHECK(error_of([&] { hexcut::read_mesh(e); }) == e + ": open: empty file");
+}
+
+TEST_CASE("io: the netCDF and Exodus libraries never print: one IoError line is all") {
+  // a netCDF-4 file cut short: the Exodus library printed three lines of its own (one of them
+  // wrong: "a netcdf library that does not support netcdf-4") before hexcut's
+  const std::string whole = slurp(cube_nc("to_cut.exo", NC_NETCDF4));
+  for (std::size_t keep : {std::size_t(4), std::size_t(8), std::size_t(100), whole.size() / 2}) {
+    CAPTURE(keep);
+    const std::string p = put("cut_nc4.exo", whole.substr(0, keep));
+    std::string msg;
+    CHECK(stderr_of([&] { msg = error_of([&] { hexcut::read_mesh(p); }); }) == "");
+    CHECK(msg.rfind(p + ": ", 0) == 0);
+    CHECK(msg.find('\n') == std::string::npos);
+  }
+}
+
+TEST_CASE("io: Exodus nodal variables of meshio's layout (time, nodes, components) read as one array") {
+  const std::vector<double> x = {0, 1, 1, 0, 0, 1, 1, 0}, y = {0, 0, 1, 1, 0, 0, 1, 1}, z = {0, 0, 0, 0, 1, 1, 1, 1};
+  std::vector<double> u;
+  for (int i = 0; i < 8; ++i) for (int k = 0; k < 3; ++k) u.push_back(10 * i + k);
+  const std::string p = write_nc("meshio_vector.exo", NC_NETCDF4,
+                                 {{"num_dim", 3}, {"num_nodes", 8}, {"num_elem", 1}, {"num_el_blk", 1}, {"num_el_in_blk1", 1},
+                                  {"num_nod_per_el1", 8}, {"time_step", 1}, {"num_nod_var", 1}, {"three", 3}},
+                                 {{"coordx", {"num_nodes"}, {}, x, true}, {"coordy", {"num_nodes"}, {}, y, true},
+                                  {"coordz", {"num_nodes"}, {}, z, true}, {"eb_prop1", {"num_el_blk"}, {4}, {}, false},
+                                  {"connect1", {"num_el_in_blk1", "num_nod_per_el1"}, {1, 2, 3, 4, 5, 6, 7, 8}, {}, false},
+                                  {"vals_nod_var1", {"time_step", "num_nodes", "three"}, {}, u, true}});
+  const MeshData m = hexcut::read_mesh(p);
+  REQUIRE(m.point_data.size() == 1);
+  CHECK(m.point_data[0].name == "nodal_1");
+  CHECK(m.point_data[0].n_components == 3);
+  CHECK(m.point_data[0].values == u);
+}
+#endif
+
