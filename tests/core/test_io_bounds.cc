@@ -234,3 +234,49 @@ TEST_CASE("io: Exodus nodal variables of meshio's layout (time, nodes, component
 }
 #endif
 
+// --- scratch files -----------------------------------------------------------------------------
+
+TEST_CASE("io: every writer creates its scratch files exclusively: links at every name it may try change nothing") {
+  MeshData m = hexcut::make_grid(2, 1, 1);
+  std::vector<std::string> exts = {".vtk", ".vtu", ".msh", ".inp"};
+  if (hexcut::exodus_available()) exts.push_back(".exo");
+  for (const std::string& ext : exts) {
+    for (int planted : {hexcut::detail::scratch_attempts, hexcut::detail::scratch_attempts / 2}) {
+      CAPTURE(ext);
+      CAPTURE(planted);
+      const fs::path dir = bounds_dir() / ("scratch" + ext + std::to_string(planted));
+      fs::create_directories(dir);
+      const std::string out = (dir / ("out" + ext)).string(), victim = (dir / "victim.txt").string();
+      std::ofstream(victim) << "VICTIM\n";
+      // the names the writer will try: reseed, and draw the same numbers from a copy
+      hexcut::detail::scratch_random().seed(20240627);
+      std::mt19937_64 next = hexcut::detail::scratch_random();
+      std::vector<std::string> links;
+      for (int i = 0; i < planted; ++i) {
+        const std::uint64_t r = next();
+        for (const char* tag : {".tmp-", ".exo-tmp-"}) {
+          const std::string n = hexcut::detail::scratch_name(out, tag, r);
+          fs::create_symlink(victim, n);
+          links.push_back(fs::path(n).filename().string());
+        }
+      }
+      links.push_back("victim.txt");
+      std::sort(links.begin(), links.end());
+      const std::string msg = error_of([&] { hexcut::write_mesh(out, m); });
+      CHECK(slurp(victim) == "VICTIM\n");
+      if (planted == hexcut::detail::scratch_attempts) {  // every name taken: refused, nothing written
+        CHECK(msg == out + ": open: " +
+                         (ext == ".exo" ? "cannot create a scratch file beside it: every name tried was taken"
+                                        : "cannot create temporary file: File exists"));
+        CHECK(listing(dir) == links);
+      } else {  // the first free name is used, and only the output is left
+        CHECK(msg == "");
+        links.push_back("out" + ext);
+        std::sort(links.begin(), links.end());
+        CHECK(listing(dir) == links);
+        CHECK(hexcut::read_mesh(out).hexes.size() == m.hexes.size());
+      }
+    }
+  }
+}
+

@@ -17,12 +17,14 @@
 #include <filesystem>
 #include <functional>
 #include <limits>
+#include <mutex>
 #include <random>
 #include <string>
 #include <string_view>
 #include <system_error>
 #include <vector>
 #include <signal.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace hexcut {
@@ -421,26 +423,59 @@ private:
   CommitGroup* outer_;
 };
 
-/// A file written as "<path>.tmp-XXXXXX" and renamed onto `path` by commit(): a failed or
-/// interrupted write never leaves a half-written file under the final name. Writes are buffered.
-/// The temporary is registered for remove_temp_files_on_signal().
+/// Random bits for the names of scratch files. Creation is exclusive (O_EXCL) anyway; an
+/// unpredictable name also keeps anyone from making a writer give up by planting links at the
+/// names it would try. One engine per process, seeded from std::random_device; tests reseed it
+/// to know the names a writer will try.
+inline std::mt19937_64& scratch_random() {
+  static std::mt19937_64 rng = [] {
+    std::random_device rd;
+    return std::mt19937_64((uint64_t(rd()) << 32) ^ uint64_t(rd()) ^
+                           uint64_t(std::chrono::steady_clock::now().time_since_epoch().count()));
+  }();
+  return rng;
+}
+inline std::mutex& scratch_random_mutex() {
+  static std::mutex m;
+  return m;
+}
+
+/// The scratch name beside `_path` for random bits `_r`: `_path` + `_tag` + 12 hex digits.
+inline std::string scratch_name(const std::string& _path, const char* _tag, std::uint64_t _r) {
+  char suffix[24];
+  std::snprintf(suffix, sizeof suffix, "%012llx", static_cast<unsigned long long>(_r & 0xffffffffffffULL));
+  return _path + _tag + suffix;
+}
+/// A fresh scratch name beside `_path` (the next draw of scratch_random()).
+inline std::string scratch_name(const std::string& _path, const char* _tag) {
+  std::uint64_t r;
+  {
+    std::lock_guard<std::mutex> lock(scratch_random_mutex());
+    r = scratch_random()();
+  }
+  return scratch_name(_path, _tag, r);
+}
+
+/// How many fresh names a writer tries before it gives up (each one taken by another file).
+constexpr int scratch_attempts = 16;
+
+/// A file written as "<path>.tmp-XXXXXXXXXXXX" and renamed onto `path` by commit(): a failed
+/// or interrupted write never leaves a half-written file under the final name. The temporary
+/// is created exclusively (never through an existing name, a planted link included) under a
+/// random name in the target's folder. Writes are buffered. The temporary is registered for
+/// remove_temp_files_on_signal().
 class AtomicFile {
 public:
   explicit AtomicFile(const std::string& _path) : path_(_path) {
-    std::random_device rd;
-    std::mt19937_64 rng((uint64_t(rd()) << 32) ^ uint64_t(
-        std::chrono::steady_clock::now().time_since_epoch().count()));
     // no signal between creating the temporary and registering it, or a SIGINT there would
     // leave it behind: the signals the handler covers wait until it is registered
     sigset_t block, old;
     sigemptyset(&block);
     for (int sig : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&block, sig);
     pthread_sigmask(SIG_BLOCK, &block, &old);
-    for (int attempt = 0; attempt < 16 && !f_; ++attempt) {
-      char suffix[16];
-      std::snprintf(suffix, sizeof suffix, ".tmp-%06x", unsigned(rng() & 0xffffff));
-      tmp_ = _path + suffix;
-      f_ = std::fopen(tmp_.c_str(), "wbx");  // "x": never clobber an existing file
+    for (int attempt = 0; attempt < scratch_attempts && !f_; ++attempt) {
+      tmp_ = scratch_name(_path, ".tmp-");
+      f_ = std::fopen(tmp_.c_str(), "wbx");  // "x": O_EXCL, never clobber an existing file
       if (!f_ && errno != EEXIST) break;
     }
     const int open_errno = errno;
@@ -489,6 +524,50 @@ private:
   std::FILE* f_ = nullptr;
   std::string buf_;
   bool committed_ = false;
+};
+
+/// A scratch file beside `_target` that a library writes by name (the Exodus writer): created
+/// exclusively under a fresh random name, registered for remove_temp_files_on_signal() and
+/// removed on every way out. Only a file this object created is ever removed.
+class ScratchFile {
+public:
+  /// `_create(name)` creates the file and returns true, or returns false; it must fail when
+  /// the name exists (O_EXCL, NC_NOCLOBBER), so it never writes through a planted link. A name
+  /// that exists is given up for a fresh one; any other failure is an IoError.
+  template <class Create>
+  ScratchFile(const std::string& _target, const char* _tag, Create&& _create) {
+    sigset_t block, old;  // as in AtomicFile: no signal between creation and registration
+    sigemptyset(&block);
+    for (int sig : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&block, sig);
+    pthread_sigmask(SIG_BLOCK, &block, &old);
+    bool taken = false;
+    for (int attempt = 0; attempt < scratch_attempts; ++attempt) {
+      const std::string name = scratch_name(_target, _tag);
+      if (_create(name)) {
+        path_ = name;
+        slot_ = register_temp(path_);
+        break;
+      }
+      struct stat st;
+      taken = ::lstat(name.c_str(), &st) == 0;
+      if (!taken) break;  // not a name clash: the folder refuses
+    }
+    pthread_sigmask(SIG_SETMASK, &old, nullptr);
+    if (path_.empty())
+      throw IoError(_target, "open", taken ? "cannot create a scratch file beside it: every name tried was taken"
+                                           : "cannot create a scratch file beside it");
+  }
+  ~ScratchFile() {
+    ::unlink(path_.c_str());
+    unregister_temp(slot_);
+  }
+  ScratchFile(const ScratchFile&) = delete;
+  ScratchFile& operator=(const ScratchFile&) = delete;
+  const std::string& path() const { return path_; }
+
+private:
+  std::string path_;
+  int slot_ = -1;
 };
 
 /// Big-endian binary output (legacy VTK's byte order).

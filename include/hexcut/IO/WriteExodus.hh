@@ -79,21 +79,18 @@ inline void write_exodus(const std::string& _path, const MeshData& _m) {
   for (auto& [id, cells] : blocks) order.insert(order.end(), cells.begin(), cells.end());
   for (int p = 0; p < ne; ++p) file_pos[order[p]] = p + 1;
 
-  // the library writes its own file: write it beside the target, then copy it through an
-  // AtomicFile so a failed or interrupted write leaves nothing behind
-  const std::string tmp = _path + ".exo-tmp-" + std::to_string(long(::getpid()));
-  // (registered, so a signal mid-write removes it too)
-  struct Remove {
-    std::string p;
-    int slot;
-    ~Remove() { std::remove(p.c_str()); if (slot >= 0) detail::unregister_temp(slot); }
-  } remove_tmp{tmp, detail::register_temp(tmp)};
-  {
-    ex_opts(0);
+  // The library writes a file of its own: a scratch file beside the target (created
+  // exclusively under a random name, removed on every way out), then copied through an
+  // AtomicFile so that a failed or interrupted write leaves nothing behind.
+  ex_opts(0);  // no messages, no abort: errors come back as return codes, and become ours
+  detail::ExodusFile f;
+  const detail::ScratchFile scratch(_path, ".exo-tmp-", [&](const std::string& _name) {
     int cpu = sizeof(double), io = sizeof(double);
-    detail::ExodusFile f;
-    f.id = ex_create(tmp.c_str(), EX_CLOBBER, &cpu, &io);
-    if (f.id < 0) throw IoError(_path, "open", "cannot create the Exodus II file");
+    f.id = ex_create(_name.c_str(), EX_NOCLOBBER, &cpu, &io);
+    return f.id >= 0;
+  });
+  const std::string& tmp = scratch.path();
+  {
     // The library creates the file without fill values, and writes a variable name's
     // characters but not always the NULs after them; filled, a name row ends in NULs, not in
     // whatever bytes the buffer held (the Exodus id is the NetCDF id).
