@@ -1000,7 +1000,7 @@ TEST_CASE("io: INP sets of sets cannot grow without bound") {
   // outgrows what the deck could hold, not after 2^40 entries
   std::string deck = std::string(unit_cube_nodes) + "*ELEMENT, TYPE=C3D8\n1, 1, 2, 3, 4, 5, 6, 7, 8\n*ELSET, ELSET=A\n1\n*ELSET, ELSET=B\nA\n";
   for (int k = 0; k < 40; ++k) deck += "*ELSET, ELSET=A\nB\n*ELSET, ELSET=B\nA\n";
-  CHECK(inp_error("doubling.inp", deck).find("grows too large") != std::string::npos);
+  CHECK(inp_error("doubling.inp", deck).find("the deck's sets and surfaces grow too large") != std::string::npos);
   CHECK(inp_error("self.inp", std::string(unit_cube_nodes) + "*ELEMENT, TYPE=C3D8\n1, 1, 2, 3, 4, 5, 6, 7, 8\n*ELSET, ELSET=A\n1\nA\n")
             .find("set 'A' lists itself") != std::string::npos);
 }

@@ -280,3 +280,82 @@ TEST_CASE("io: every writer creates its scratch files exclusively: links at ever
   }
 }
 
+// --- decks -------------------------------------------------------------------------------------
+
+TEST_CASE("io: INP *INCLUDE is read in place from the deck's folder, nested, whatever the working folder") {
+  put("deck/main.inp", std::string("*HEADING\n") + unit_cube_nodes + "*INCLUDE, INPUT=elements.inp\n*INCLUDE, INPUT=sub/sets.inp\n");
+  put("deck/elements.inp", one_hex);
+  put("deck/sub/sets.inp", "*NSET, NSET=bottom\n1, 2, 3, 4\n*INCLUDE, INPUT=sub/surface.inp\n");
+  put("deck/sub/surface.inp", "*SURFACE, NAME=base, TYPE=ELEMENT\nEALL, S1\n");
+  const MeshData m = hexcut::read_mesh(at("deck/main.inp"));
+  REQUIRE(m.hexes.size() == 1);
+  REQUIRE(m.node_sets.size() == 1);
+  CHECK(m.node_sets[0].name == "bottom");
+  CHECK(m.node_sets[0].nodes == std::vector<int>{0, 1, 2, 3});
+  REQUIRE(m.side_sets.size() == 1);
+  CHECK(m.side_sets[0].sides == std::vector<std::array<int, 2>>{{0, 0}});
+  // an error inside an included file names that file and its line
+  put("deck/bad_main.inp", std::string(unit_cube_nodes) + "*INCLUDE, INPUT=bad_part.inp\n");
+  put("deck/bad_part.inp", "*ELEMENT, TYPE=C3D8\n1, 1, 2, 3, 4, 5, 6, 7, 9\n");
+  const std::string part = (fs::canonical(bounds_dir()) / "deck" / "bad_part.inp").string();
+  CHECK(error_of([&] { hexcut::read_mesh(at("deck/bad_main.inp")); }) == part + ": line 2: element 1: node 9 is not defined");
+}
+
+TEST_CASE("io: INP *INCLUDE outside the deck's folder, in a cycle, too deep or from memory is refused with the line") {
+  const std::string folder = fs::canonical(bounds_dir()).string() + "/inc";
+  put("outside.inp", one_hex);
+  put("inc/up.inp", std::string(unit_cube_nodes) + "*INCLUDE, INPUT=../outside.inp\n");
+  CHECK(error_of([&] { hexcut::read_mesh(at("inc/up.inp")); }) ==
+        at("inc/up.inp") + ": line 10: *INCLUDE, INPUT=../outside.inp: resolves to " + fs::canonical(bounds_dir()).string() +
+            "/outside.inp, outside the deck's folder " + folder + "; refused");
+  put("inc/system.inp", std::string(unit_cube_nodes) + "*INCLUDE, INPUT=/etc/passwd\n");
+  CHECK(error_of([&] { hexcut::read_mesh(at("inc/system.inp")); }) ==
+        at("inc/system.inp") + ": line 10: *INCLUDE, INPUT=/etc/passwd: resolves to /etc/passwd, outside the deck's folder " + folder +
+            "; refused");
+  // a link inside the folder to a file outside it: refused after the link is followed
+  fs::create_symlink(at("outside.inp"), at("inc/link.inp"));
+  put("inc/via_link.inp", std::string(unit_cube_nodes) + "*INCLUDE, INPUT=link.inp\n");
+  CHECK(error_of([&] { hexcut::read_mesh(at("inc/via_link.inp")); }).find("outside the deck's folder") != std::string::npos);
+  // a cycle: a.inp includes b.inp includes a.inp
+  put("inc/a.inp", std::string(unit_cube_nodes) + one_hex + "*INCLUDE, INPUT=b.inp\n");
+  put("inc/b.inp", "*INCLUDE, INPUT=a.inp\n");
+  CHECK(error_of([&] { hexcut::read_mesh(at("inc/a.inp")); }) ==
+        folder + "/b.inp: line 1: *INCLUDE, INPUT=a.inp: includes " + folder + "/a.inp, which is already being read (a cycle)");
+  // nine deep
+  for (int k = 0; k < 10; ++k) put("inc/d" + std::to_string(k) + ".inp", "*INCLUDE, INPUT=d" + std::to_string(k + 1) + ".inp\n");
+  CHECK(error_of([&] { hexcut::read_mesh(at("inc/d0.inp")); }) ==
+        folder + "/d8.inp: line 1: *INCLUDE, INPUT=d9.inp: includes nested more than 8 deep");
+  CHECK(error_of([&] { hexcut::read_inp_data("mem.inp", std::string(unit_cube_nodes) + "*INCLUDE, INPUT=x.inp\n"); }) ==
+        "mem.inp: line 10: *INCLUDE, INPUT=x.inp: a deck read from memory has no folder to include from");
+  CHECK(error_of([&] { hexcut::read_mesh(at("inc/missing_include.inp")); }).find("no such file") != std::string::npos);
+  put("inc/missing.inp", std::string(unit_cube_nodes) + "*INCLUDE, INPUT=nowhere.inp\n");
+  CHECK(error_of([&] { hexcut::read_mesh(at("inc/missing.inp")); }) ==
+        at("inc/missing.inp") + ": line 10: *INCLUDE, INPUT=nowhere.inp: cannot open file: no such file");
+}
+
+TEST_CASE("io: INP hexahedra are the C3D8 family: C3D8, C3D8R, C3D8H, C3D8RH, C3D8I, C3D8IH, kept on output") {
+  for (const char* type : {"C3D8", "C3D8R", "C3D8H", "C3D8RH", "C3D8I", "C3D8IH"}) {
+    CAPTURE(type);
+    const std::string p = put(std::string("type_") + type + ".inp", std::string(unit_cube_nodes) + "*ELEMENT, TYPE=" + type + "\n1, 1, 2, 3, 4, 5, 6, 7, 8\n");
+    const MeshData m = hexcut::read_mesh(p);
+    CHECK(m.element_type == type);
+    const std::string q = at(std::string("type_") + type + "_out.inp");
+    hexcut::write_mesh(q, m);
+    CHECK(slurp(q).find(std::string("*ELEMENT, TYPE=") + type + ",") != std::string::npos);
+  }
+  const std::string p = put("type_c3d8t.inp", std::string(unit_cube_nodes) + "*ELEMENT, TYPE=C3D8T\n1, 1, 2, 3, 4, 5, 6, 7, 8\n");
+  CHECK(error_of([&] { hexcut::read_mesh(p); }) ==
+        p + ": line 10: element type 'C3D8T' is not a hexahedron (C3D8, C3D8R, C3D8H, C3D8RH, C3D8I, C3D8IH)");
+}
+
+TEST_CASE("io: INP surfaces and sets that repeat a whole set cannot grow past the deck's size") {
+  // A line naming a whole element set adds all of it: a short deck repeating such lines grew
+  // to gigabytes. All sets and surfaces together hold at most 64 entries per node and element
+  // and 2^20 besides: here 1049152, the ELSET=EALL entry and 1049151 of the surface lines
+  std::string deck = std::string(unit_cube_nodes) + one_hex + "*SURFACE, NAME=s, TYPE=ELEMENT\n";
+  for (int k = 0; k < 1049200; ++k) deck += "EALL, S1\n";
+  const std::string p = put("amp.inp", deck);
+  CHECK(error_of([&] { hexcut::read_mesh(p); }) ==
+        p + ": line 1049164: the deck's sets and surfaces grow too large: more than 1049152 entries for 8 nodes and 1 elements");
+}
+
