@@ -80,6 +80,9 @@ c = [list(x) for x in cells]; ids = list(c[0][1]); c[0] = (12, ids[4:] + ids[:4]
 write("mirrored_hex.vtk", vtk_text(pts, c))                           # bottom and top quads swapped
 far = [(x * 0.6 + 3.2, y * 0.6 + 3.2, z * 0.6 + 3.2) for x, y, z in pts]
 write("two_blocks.vtk", vtk_text(pts + far, cells + [(12, [v + len(pts) for v in cl[1]]) for cl in cells]))
+# a 2-D gmsh mesh of triangles (as meshio's ex17): no hexahedra at all
+write("triangles.msh", "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n4\n1 0 0 0\n2 1 0 0\n3 1 1 0\n4 0 1 0\n$EndNodes\n"
+      "$Elements\n2\n1 2 2 0 1 1 2 3\n2 2 2 0 1 1 3 4\n$EndElements\n")
 
 # tools: ASCII STL boxes, outward oriented unless flipped
 QUADS = [((0, 0, 0), (0, 0, 1), (0, 1, 1), (0, 1, 0)), ((1, 0, 0), (1, 1, 0), (1, 1, 1), (1, 0, 1)),
@@ -236,6 +239,14 @@ try_cut_notice mesh_two_blocks_one_swallowed "$in/two_blocks.vtk" "$in/misses.st
 for m in empty truncated garbage nan out_of_range repeated tetra; do
   try_info "mesh_$m" 2 "$in/$m.vtk"
   try_cut "mesh_$m" 2 "$in/$m.vtk" "$T"
+done
+# no hexahedra: both programs say so (hexcut-info once printed "0 hexes" with exit 0, and hexcut
+# blamed the tool: "the tool has no faces")
+try_info mesh_triangles 2 "$in/triangles.msh"
+try_cut mesh_triangles 2 "$in/triangles.msh" "$T"
+for p in info cut; do
+  grep -qx "hexcut\(-info\)\?: $in/triangles.msh: no hexahedra in the mesh" "$tmp/mesh_triangles.$p.err" ||
+    { echo "$p on triangles.msh: '$(cat "$tmp/mesh_triangles.$p.err")', want '...: no hexahedra in the mesh'"; failed=$((failed + 1)); }
 done
 try_info mesh_missing 2 "$in/no_such_mesh.vtk"
 try_cut mesh_missing 2 "$in/no_such_mesh.vtk" "$T"

@@ -359,3 +359,48 @@ TEST_CASE("io: INP surfaces and sets that repeat a whole set cannot grow past th
         p + ": line 1049164: the deck's sets and surfaces grow too large: more than 1049152 entries for 8 nodes and 1 elements");
 }
 
+// --- the other readers -------------------------------------------------------------------------
+
+TEST_CASE("io: a mesh without hexahedra is refused in every format") {
+  // gmsh 2-D triangles (meshio's ex17 is such a file): no hexes, not an empty cut
+  const std::string msh = put("triangles.msh",
+                              "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n4\n1 0 0 0\n2 1 0 0\n3 1 1 0\n4 0 1 0\n$EndNodes\n"
+                              "$Elements\n2\n1 2 2 0 1 1 2 3\n2 2 2 0 1 1 3 4\n$EndElements\n");
+  CHECK(error_of([&] { hexcut::read_mesh(msh); }) == msh + ": no hexahedra in the mesh");
+  const std::string vtk = put("no_cells.vtk", "# vtk DataFile Version 3.0\nx\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 1 double\n0 0 0\n"
+                                              "CELLS 0 0\nCELL_TYPES 0\n");
+  CHECK(error_of([&] { hexcut::read_mesh(vtk); }) == vtk + ": no hexahedra in the mesh");
+}
+
+TEST_CASE("io: MSH data blocks spread over every entity cannot multiply the file's size") {
+  // 1000 $NodeData blocks of one entry and 1000 components each: 8 nodes x 10^6 values
+  std::string f = "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n8\n1 0 0 0\n2 1 0 0\n3 1 1 0\n4 0 1 0\n5 0 0 1\n6 1 0 1\n7 1 1 1\n8 0 1 1\n"
+                  "$EndNodes\n$Elements\n1\n1 5 2 0 1 1 2 3 4 5 6 7 8\n$EndElements\n";
+  std::string one = " 1";
+  for (int k = 0; k < 1000; ++k) one += " 0";
+  for (int b = 0; b < 1000; ++b) f += "$NodeData\n1\n\"d" + std::to_string(b) + "\"\n0\n3\n0\n1000\n1\n" + one + "\n$EndNodeData\n";
+  const std::string p = put("spread.msh", f);
+  const std::string msg = error_of([&] { hexcut::read_mesh(p); });
+  CHECK(msg.find("the data blocks spread over") != std::string::npos);
+  CHECK(msg.find("more than the file's " + std::to_string(f.size()) + " bytes can hold") != std::string::npos);
+}
+
+TEST_CASE("io: VTU appended arrays cannot share bytes to multiply the file's size") {
+  // two point arrays at the same offset of an appended block that holds one
+  std::string head =
+      "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt32\">\n"
+      "<UnstructuredGrid><Piece NumberOfPoints=\"8\" NumberOfCells=\"1\">\n"
+      "<PointData><DataArray type=\"Float64\" Name=\"a\" format=\"appended\" offset=\"0\"/>"
+      "<DataArray type=\"Float64\" Name=\"b\" format=\"appended\" offset=\"0\"/></PointData>\n"
+      "<Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">0 0 0 1 0 0 1 1 0 0 1 0 0 0 1 1 0 1 1 1 1 0 1 1</DataArray></Points>\n"
+      "<Cells><DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">0 1 2 3 4 5 6 7</DataArray>"
+      "<DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">8</DataArray>"
+      "<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">12</DataArray></Cells>\n"
+      "</Piece></UnstructuredGrid>\n<AppendedData encoding=\"raw\">_";
+  std::string block(4 + 64, '\0');
+  block[0] = 64;
+  const std::string p = put("shared_bytes.vtu", head + block + "\n</AppendedData></VTKFile>\n");
+  CHECK(error_of([&] { hexcut::read_mesh(p); }).find(": b: the appended arrays take 136 bytes, more than the 95 of the appended block") !=
+        std::string::npos);
+}
+

@@ -263,9 +263,11 @@ inline void check_finite_point(const Cursor& _c, const char* _p, const Vec3& _x,
   }
 }
 
-/// Every hex references 8 distinct existing points. `_where_cell` gives the cell's location.
+/// There is a hex, and every hex references 8 distinct existing points. `_where_cell` gives
+/// the cell's location.
 inline void check_hexes(const std::string& _path, const MeshData& _m,
                         const std::function<std::string(size_t)>& _where_cell) {
+  if (_m.hexes.empty()) throw IoError(_path, "", "no hexahedra in the mesh");
   const long long np = static_cast<long long>(_m.points.size());
   for (size_t c = 0; c < _m.hexes.size(); ++c) {
     const auto& h = _m.hexes[c];

@@ -610,11 +610,21 @@ private:
     if (any_phys_) m.cell_data.push_back(std::move(phys));
     if (any_geo_) m.cell_data.push_back(std::move(geo));
     m.group_names = std::move(names_);
+    // A data block may name few entities, and becomes an array over all of them: all such
+    // arrays together may hold at most as many values as the file has bytes (a million
+    // besides), so a file of many small blocks cannot ask for memory it does not hold.
+    const size_t max_values = c_.size() + (size_t(1) << 20);
+    size_t n_values = 0;
     for (auto& d : data_) {
       DataArray a;
       a.name = d.name;
       a.n_components = d.n_components;
       const size_t nent = d.node ? nn : nc;
+      n_values += nent * size_t(d.n_components);
+      if (n_values > max_values)
+        throw IoError(path, where_offset(d.loc), std::string(d.node ? "$NodeData " : "$ElementData ") + quote_text(d.name) +
+                                                     ": the data blocks spread over " + std::to_string(n_values) +
+                                                     " values, more than the file's " + std::to_string(c_.size()) + " bytes can hold");
       a.values.assign(nent * size_t(d.n_components), 0.0);
       for (size_t i = 0; i < d.tags.size(); ++i) {
         long long idx = -1;

@@ -313,7 +313,7 @@ private:
   }
 
   /// The values of array `_a`: exactly `_n` of them, or an IoError saying why not.
-  std::vector<double> values(const Array& _a, std::size_t _n, const std::string& _what) const {
+  std::vector<double> values(const Array& _a, std::size_t _n, const std::string& _what) {
     std::vector<double> out;
     const std::size_t w = bytes_of(_a.type), hb = header64_ ? 8 : 4;
     auto from_bytes = [&](const unsigned char* _b, std::size_t _avail) {
@@ -329,6 +329,12 @@ private:
     if (_a.format == "appended") {
       if (!have_appended_) fail(_a.at, _what + ": format=\"appended\" but the file has no <AppendedData>");
       if (_a.offset > buf_.size() - appended_) fail(_a.at, _what + ": offset past the end of the file (truncated)");
+      // arrays never share their bytes: all of them together fit in the appended block, so
+      // many arrays at one offset cannot multiply what the file holds
+      appended_used_ += hb + _n * w;
+      if (appended_used_ > buf_.size() - appended_)
+        fail(_a.at, _what + ": the appended arrays take " + std::to_string(appended_used_) + " bytes, more than the " +
+                        std::to_string(buf_.size() - appended_) + " of the appended block");
       from_bytes(reinterpret_cast<const unsigned char*>(buf_.data()) + appended_ + _a.offset, buf_.size() - appended_ - _a.offset);
     } else if (_a.format == "binary") {
       bool ok = true;
@@ -360,7 +366,7 @@ private:
   const std::string& path_;
   const std::string& buf_;
   bool in_file_ = false, have_piece_ = false, have_appended_ = false, big_endian_ = false, header64_ = false;
-  std::size_t piece_at_ = 0, np_ = 0, nc_ = 0, appended_ = 0;
+  std::size_t piece_at_ = 0, np_ = 0, nc_ = 0, appended_ = 0, appended_used_ = 0;
   std::vector<Array> point_data_, cell_data_, points_, cells_;
 };
 
