@@ -404,3 +404,17 @@ TEST_CASE("io: VTU appended arrays cannot share bytes to multiply the file's siz
         std::string::npos);
 }
 
+TEST_CASE("io: the boundary model of a mesh with a non-manifold spot prints nothing (OpenMesh would)") {
+  // two hexes sharing one edge only: their boundary triangles cannot all be linked
+  MeshData d;
+  for (int k = 0; k < 2; ++k)
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 3; ++i) d.points.emplace_back(i, j, k);
+  auto id = [](int i, int j, int k) { return i + 3 * j + 9 * k; };
+  d.hexes.push_back({id(0, 0, 0), id(1, 0, 0), id(1, 1, 0), id(0, 1, 0), id(0, 0, 1), id(1, 0, 1), id(1, 1, 1), id(0, 1, 1)});
+  d.hexes.push_back({id(1, 1, 0), id(2, 1, 0), id(2, 2, 0), id(1, 2, 0), id(1, 1, 1), id(2, 1, 1), id(2, 2, 1), id(1, 2, 1)});
+  const hexcut::HexMesh m = hexcut::to_mesh(d);
+  std::size_t n = 0;
+  CHECK(stderr_of([&] { n = hexcut::build_boundary_model(m).surface.n_faces(); }) == "");
+  CHECK(n == 24);
+}

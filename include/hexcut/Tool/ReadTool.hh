@@ -588,10 +588,7 @@ inline ToolMesh read_tool_data(const std::string& _path, const std::string& data
   bool ok = false;
   // OpenMesh reports problems on its own streams (add_face's "patch re-linking failed", its
   // readers' messages); ours are the IoErrors (one line per run)
-  struct Quiet {
-    Quiet() { omerr().disable(); omout().disable(); omlog().disable(); }
-    ~Quiet() { omerr().enable(); omout().enable(); omlog().enable(); }
-  } quiet;
+  const detail::QuietOpenMesh quiet;
   if (own_parse) {
     // the project's own parse, straight into the importer
     std::vector<OpenMesh::VertexHandle> vh;

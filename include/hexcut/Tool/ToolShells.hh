@@ -31,6 +31,7 @@ inline std::vector<ToolMesh> split_shells(const ToolMesh& _t) {
     ++n;
   }
   std::vector<ToolMesh> out{static_cast<std::size_t>(n)};
+  const detail::QuietOpenMesh quiet;  // (a non-manifold shell: check_tool says it in one line)
   std::vector<std::vector<ToolMesh::VertexHandle>> vmap(static_cast<std::size_t>(n), std::vector<ToolMesh::VertexHandle>(_t.n_vertices()));
   for (auto f : _t.faces()) {
     const int c = comp[f.idx()];

@@ -171,7 +171,9 @@ BoundaryModelT<Mesh> build_boundary_model(const Mesh& _m, double _angle_deg = 30
         }
     }
   }
-  // triangulated snapshot for projection
+  // triangulated snapshot for projection (a non-manifold spot of the input's boundary makes
+  // add_face print; such triangles are kept on their own vertices below)
+  const detail::QuietOpenMesh quiet;
   std::vector<ToolMesh::VertexHandle> omv(_m.n_vertices());
   for (VertexHandle v : _m.vertices())
     if (_m.is_boundary(v)) { const Vec3& p = _m.point(v); omv[v.idx()] = B.surface.add_vertex(ToolMesh::Point(p.x(), p.y(), p.z())); }
