@@ -16,6 +16,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <new>
 #include <unistd.h>
 
 namespace {
@@ -218,6 +219,11 @@ int main(int argc, char** argv) {
   Args args = parse(argc, argv);
   check_paths(args);
   hexcut::remove_temp_files_on_signal();  // an interrupted run leaves no *.tmp-XXXXXX
+  // OpenMesh prints on its own streams (add_face on a non-manifold spot); the run reports in
+  // its own lines
+  const hexcut::detail::QuietOpenMesh quiet;
+  // the file the run is at and what it does with it, for the message when memory runs out
+  std::string at_file = args.input, at_doing = "while reading it";
   try {
     // Every file of the run is written to a temporary and renamed only when all are written: a
     // failure anywhere replaces no file and removes the temporaries.
@@ -231,6 +237,7 @@ int main(int argc, char** argv) {
       t = now;
     };
     hexcut::MeshData in = hexcut::read_mesh(args.input);
+    at_doing = "while checking its hexes";
     // mirrored hexes (all nine scaled Jacobians negative) are turned over; any other inverted,
     // flat or degenerate hex refuses the run, by number
     const hexcut::InputHexCheck hexes_in = hexcut::check_input_hexes(in);
@@ -243,7 +250,10 @@ int main(int argc, char** argv) {
     std::vector<hexcut::ToolMesh> tools;
     std::vector<std::string> tool_names;  // per cut: the file, and the shell when split
     for (const auto& tp : args.tools) {
+      at_file = tp;
+      at_doing = "while reading it";
       hexcut::ToolMesh t = hexcut::read_tool(tp);
+      at_doing = "while checking it";
       lap("read_tool");
       // shells of one file that overlap one another mean their union: one cut after the other
       for (auto& s : hexcut::sound_tools<hexcut::CgalKernelT<hexcut::ToolMesh>>(std::move(t), tp, &tool_names))
@@ -252,6 +262,8 @@ int main(int argc, char** argv) {
     }
     const std::vector<hexcut::GroupName> group_names = in.group_names;  // the mesh keeps no names
     const std::string element_type = in.element_type;                     // nor the deck's hex type
+    at_file = args.input;
+    at_doing = "while building its topology";
     hexcut::HexMesh mesh = hexcut::to_mesh(std::move(in));  // frees the file data before the topology build
     lap("topology");
 
@@ -280,6 +292,7 @@ int main(int argc, char** argv) {
     bool changed = false;
     std::vector<std::string> notices;
     for (std::size_t k = 0; k < tools.size(); ++k) {
+      at_doing = "while cutting it with " + tool_names[k];
       if (k > 0) mesh.update_topology();
       hexcut::HexCutterT<hexcut::HexMesh, CliTraits> cutter(hexcut::RuntimeWeights{args.lambda, args.a}, opt);
       hexcut::CutReport r = cutter.cut(mesh, tools[k]);
@@ -310,6 +323,8 @@ int main(int argc, char** argv) {
       if (!args.quiet && rep.valid)  // an invalid run says one line, below
         for (const auto& n : notices) std::fprintf(stderr, "hexcut: notice: %s\n", n.c_str());
       if (rep.valid || args.keep_invalid) {
+        at_file = args.output;
+        at_doing = "while writing it";
         mesh.release_topology();  // not needed to write; keeps the peak memory down
         hexcut::MeshData out = hexcut::to_data(mesh);
         out.group_names = group_names;
@@ -346,6 +361,10 @@ int main(int argc, char** argv) {
       return 1;
     }
     return 0;
+  } catch (const std::bad_alloc&) {
+    // one line naming the file, not the exception's name
+    std::fprintf(stderr, "hexcut: %s: out of memory %s\n", at_file.c_str(), at_doing.c_str());
+    return 2;
   } catch (const std::exception& e) {
     // the commit group has removed the temporaries; no file was replaced
     std::string msg = e.what();

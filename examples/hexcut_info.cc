@@ -6,6 +6,7 @@
 #include <hexcut/hexcut.hh>
 #include <algorithm>
 #include <cstdio>
+#include <new>
 #include <string>
 
 namespace {
@@ -30,6 +31,8 @@ int main(int argc, char** argv) {
     else { std::fprintf(stderr, "hexcut-info: too many arguments (usage: hexcut-info MESH [TOOL] [--json])\n"); return 2; }
   }
   if (mesh_path.empty()) { std::fprintf(stderr, "hexcut-info: need a MESH (usage: hexcut-info MESH [TOOL] [--json])\n"); return 2; }
+  const hexcut::detail::QuietOpenMesh quiet;  // the run reports in its own lines
+  std::string at_file = mesh_path;             // for the message when memory runs out
   try {
     hexcut::MeshData d = hexcut::read_mesh(mesh_path);
     hexcut::HexMesh m = hexcut::to_mesh(d);
@@ -45,6 +48,7 @@ int main(int argc, char** argv) {
     std::string tool_json;
     hexcut::ToolReport tr{};
     if (!tool_path.empty()) {
+      at_file = tool_path;
       hexcut::ToolMesh tool = hexcut::read_tool(tool_path);
       // refused as hexcut would refuse it (overlapping shells pass: hexcut cuts them in turn)
       (void)hexcut::sound_tools<hexcut::CgalKernelT<hexcut::ToolMesh>>(tool, tool_path);
@@ -108,6 +112,9 @@ int main(int argc, char** argv) {
                     tr.n_faces, tr.volume, tr.n_feature_edges, tr.n_feature_curves, tr.n_corners);
     }
     return 0;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "hexcut-info: %s: out of memory while reading it\n", at_file.c_str());
+    return 2;
   } catch (const std::exception& e) {
     std::string msg = e.what();
     for (auto& c : msg) if (c == '\n') c = ' ';
