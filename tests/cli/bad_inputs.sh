@@ -80,6 +80,7 @@ c = [list(x) for x in cells]; ids = list(c[0][1]); c[0] = (12, ids[4:] + ids[:4]
 write("mirrored_hex.vtk", vtk_text(pts, c))                           # bottom and top quads swapped
 far = [(x * 0.6 + 3.2, y * 0.6 + 3.2, z * 0.6 + 3.2) for x, y, z in pts]
 write("two_blocks.vtk", vtk_text(pts + far, cells + [(12, [v + len(pts) for v in cl[1]]) for cl in cells]))
+write("scaled_1e150.vtk", vtk_text([(x * 1e150, y * 1e150, z * 1e150) for x, y, z in pts], cells))  # the tool: 1e-150 of it
 # a 2-D gmsh mesh of triangles (as meshio's ex17): no hexahedra at all
 write("triangles.msh", "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n4\n1 0 0 0\n2 1 0 0\n3 1 1 0\n4 0 1 0\n$EndNodes\n"
       "$Elements\n2\n1 2 2 0 1 1 2 3\n2 2 2 0 1 1 3 4\n$EndElements\n")
@@ -248,6 +249,11 @@ for p in info cut; do
   grep -qx "hexcut\(-info\)\?: $in/triangles.msh: no hexahedra in the mesh" "$tmp/mesh_triangles.$p.err" ||
     { echo "$p on triangles.msh: '$(cat "$tmp/mesh_triangles.$p.err")', want '...: no hexahedra in the mesh'"; failed=$((failed + 1)); }
 done
+# a mesh 1e150 times the tool: refused before any stage measures one against the other (the
+# local refinement's first distance query raised SIGFPE in GMP)
+try_cut mesh_scaled_1e150 2 "$in/scaled_1e150.vtk" "$T"
+grep -q "more than a million times apart in scale" "$tmp/mesh_scaled_1e150.cut.err" ||
+  { echo "scaled_1e150.vtk: '$(cat "$tmp/mesh_scaled_1e150.cut.err")', want '... more than a million times apart in scale'"; failed=$((failed + 1)); }
 try_info mesh_missing 2 "$in/no_such_mesh.vtk"
 try_cut mesh_missing 2 "$in/no_such_mesh.vtk" "$T"
 for t in empty garbage open inverted self_intersecting; do

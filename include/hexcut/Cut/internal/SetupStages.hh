@@ -6,9 +6,28 @@
 #include <hexcut/Cut/internal/CutContext.hh>
 #include <hexcut/Cut/internal/LocalRefinement.hh>
 #include <cstdio>
+#include <limits>
 
 namespace hexcut {
 namespace internal {
+
+/// Mesh and tool at scales a million apart: the tool cannot be resolved by the cells, and the
+/// intersections between their triangles lose every digit (CGAL's constructions overflow, GMP
+/// raises SIGFPE). Checked before any stage measures one against the other.
+template <class Ctx>
+void check_scales(Ctx& _c) {
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::max()), hi = -lo;
+  for (VertexHandle v : _c.mesh.vertices()) { lo = lo.cwiseMin(_c.mesh.point(v)); hi = hi.cwiseMax(_c.mesh.point(v)); }
+  const double tool_size = (_c.tk().bbox_max() - _c.tk().bbox_min()).norm();
+  const double mesh_size = (hi - lo).norm();
+  const double h = mean_edge_length(_c.mesh);
+  if (!(tool_size > 1e-6 * h) || !(mesh_size > 1e-6 * tool_size)) {
+    char msg[200];
+    std::snprintf(msg, sizeof msg, "the tool (size %.3g) and the mesh (size %.3g, cells %.3g) are more than a million times apart in scale",
+                  tool_size / _c.frame.scale, mesh_size / _c.frame.scale, h / _c.frame.scale);
+    throw Error(msg);
+  }
+}
 
 /// The tool's feature graph (patches, sharp curves, corners) and its kernel.
 template <class Ctx>
@@ -19,6 +38,7 @@ void build_tool_features(Ctx& _c) {
     _c.tool_kernel->set_patches(_c.features.face_patch, _c.features.n_patches);
     st.counts = {{"tool_feature_curves", double(_c.features.curves.size())}, {"tool_corners", double(_c.features.corners.size())}};
   });
+  check_scales(_c);
 }
 
 /// Stage 0: 3-refinement of the hexes where the tool curves tightly (LocalRefinement.hh).
@@ -44,16 +64,6 @@ void model_input_boundary(Ctx& _c) {
     _c.report.h = _c.boundary.h;
     st.counts = {{"mesh_boundary_patches", double(_c.boundary.n_patches)}, {"mesh_sharp_curves", double(_c.boundary.sharp_curves.size())}};
   });
-  // Mesh and tool at scales a million apart: the tool cannot be resolved by the cells, and the
-  // intersections between their triangles lose every digit (CGAL's constructions overflow).
-  const double tool_size = (_c.tk().bbox_max() - _c.tk().bbox_min()).norm();
-  const double mesh_size = (_c.bk().bbox_max() - _c.bk().bbox_min()).norm();
-  if (!(tool_size > 1e-6 * _c.h()) || !(mesh_size > 1e-6 * tool_size)) {
-    char msg[200];
-    std::snprintf(msg, sizeof msg, "the tool (size %.3g) and the mesh (size %.3g, cells %.3g) are more than a million times apart in scale",
-                  tool_size / _c.frame.scale, mesh_size / _c.frame.scale, _c.h() / _c.frame.scale);
-    throw Error(msg);
-  }
   _c.report.quality_in = _c.cells_quality(_c.live_cells());
   if (_c.report.quality_in.inverted > 0)
     _c.report.notice = std::to_string(_c.report.quality_in.inverted) + " input hexes are inverted or degenerate";
