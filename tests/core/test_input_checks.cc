@@ -1,11 +1,15 @@
 // What is refused before a cut, besides the files themselves (issue 27): hexes that overlap
-// others (a node number edited). It passed every earlier check and then kept the smoothing busy
-// for minutes.
+// others (a node number edited), a crack (duplicated nodes) that the tool crosses, and a
+// non-manifold boundary edge the tool never reaches. Each passed every earlier check and then
+// kept the smoothing busy for minutes. Core suite: the Eigen kernel answers the tool queries.
 #include <doctest/doctest.h>
 
 #include <hexcut/Core/Generators.hh>
 #include <hexcut/Core/HexMeshIO.hh>
+#include <hexcut/Cut/internal/InputStage.hh>
+#include <hexcut/Kernel/Eigen/EigenKernelT.hh>
 #include <hexcut/Quality/InputHexes.hh>
+#include <hexcut/Tool/ToolGenerators.hh>
 
 #include <random>
 #include <string>
@@ -22,6 +26,19 @@ std::string error_of(F&& _f) {
     return e.what();
   }
   return "";
+}
+
+/// Two 2 x 2 x 1 blocks side by side on [0, 2] x [0, 1] x [0, 0.5], each with its own nodes:
+/// the faces at x = 1 are a crack (the same points, two sets of nodes).
+MeshData cracked_blocks() {
+  MeshData a = make_grid(2, 2, 1, Vec3(0, 0, 0), Vec3(1, 1, 0.5)), b = make_grid(2, 2, 1, Vec3(1, 0, 0), Vec3(2, 1, 0.5));
+  const int n = int(a.points.size());
+  a.points.insert(a.points.end(), b.points.begin(), b.points.end());
+  for (auto h : b.hexes) {
+    for (int& v : h) v += n;
+    a.hexes.push_back(h);
+  }
+  return a;
 }
 }  // namespace
 
@@ -51,4 +68,32 @@ TEST_CASE("input: a hex with another hex's node inside it is unusable, named wit
   const InputHexCheck mirrored = check_input_hexes(g);
   CHECK(mirrored.mirrored.size() == 2);
   CHECK(!mirrored.unusable);
+}
+
+TEST_CASE("input: a tool across a crack of duplicated nodes is refused; one away from it is not") {
+  const HexMesh m = to_mesh(cracked_blocks());
+  const ToolMesh across = make_box_tool(Vec3(0.7, 0.3, -0.1), Vec3(1.3, 0.7, 0.6));
+  CHECK(error_of([&] { internal::check_mesh_boundary<EigenKernel>(m, across); }) ==
+        "the tool crosses a crack in the mesh: 4 boundary faces lie on the same points as other boundary faces (duplicated nodes; "
+        "the first near 1 0.25 0.25); merge the nodes there, or keep the tool away from them");
+  const ToolMesh away = make_box_tool(Vec3(0.1, 0.1, -0.1), Vec3(0.4, 0.4, 0.6));
+  CHECK(error_of([&] { internal::check_mesh_boundary<EigenKernel>(m, away); }) == "");
+}
+
+TEST_CASE("input: a non-manifold boundary edge the tool never reaches is refused; one it reaches is not") {
+  // two hexes that share one edge only: its boundary quads are four
+  MeshData d;
+  for (int k = 0; k < 2; ++k)
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 3; ++i) d.points.emplace_back(i, j, k);
+  auto id = [](int i, int j, int k) { return i + 3 * j + 9 * k; };
+  d.hexes.push_back({id(0, 0, 0), id(1, 0, 0), id(1, 1, 0), id(0, 1, 0), id(0, 0, 1), id(1, 0, 1), id(1, 1, 1), id(0, 1, 1)});
+  d.hexes.push_back({id(1, 1, 0), id(2, 1, 0), id(2, 2, 0), id(1, 2, 0), id(1, 1, 1), id(2, 1, 1), id(2, 2, 1), id(1, 2, 1)});
+  const HexMesh m = to_mesh(d);
+  const ToolMesh far = make_box_tool(Vec3(10, 10, 10), Vec3(11, 11, 11));
+  CHECK(error_of([&] { internal::check_mesh_boundary<EigenKernel>(m, far); }) ==
+        "the mesh's boundary is not a manifold: 1 edge lies on more than two boundary faces away from the tool (the first near 1 1 0.5), "
+        "so no cut can give a valid mesh; repair the mesh there");
+  const ToolMesh near = make_box_tool(Vec3(0.5, 0.5, -0.5), Vec3(1.5, 1.5, 1.5));
+  CHECK(error_of([&] { internal::check_mesh_boundary<EigenKernel>(m, near); }) == "");
 }
