@@ -20,14 +20,15 @@ ctest --test-dir "$HEXCUT_BUILD_DIR" --output-on-failure
 # the CI budget leaves.
 if [ "${HEXCUT_SKIP_SANITIZE:-0}" != "1" ]; then
   asan=$HEXCUT_BUILD_DIR-asan
-  targets="hexcut_core_tests hexcut_replay_mesh hexcut_replay_tool"
+  fuzz_targets="mesh tool vtu inp exodus"  # (libexodusii-dev is one of hexcut_deps' packages)
+  targets="hexcut_core_tests $(printf 'hexcut_replay_%s ' $fuzz_targets)"
   if [ "${HEXCUT_SANITIZE_KERNEL:-0}" = "1" ]; then targets="$targets hexcut_kernel_tests"; fi
   cmake -S . -B "$asan" -DCMAKE_BUILD_TYPE=Release -DHEXCUT_SANITIZE=address,undefined \
     -DHEXCUT_BUILD_EXAMPLES=OFF -DHEXCUT_BUILD_BENCHMARKS=OFF
   cmake --build "$asan" -j"$(nproc)" --target $targets
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     "$asan/tests/hexcut_core_tests"
-  for t in mesh tool; do
+  for t in $fuzz_targets; do
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
       "$asan/tests/fuzz/hexcut_replay_$t" tests/fuzz/corpus/$t tests/fuzz/regression/$t
   done

@@ -139,6 +139,12 @@ if(HEXCUT_BUILD_EXAMPLES AND HEXCUT_WITH_CGAL)
         $<TARGET_FILE:hexcut-cli> ${_hexcut_shared}/repro)
     set_tests_properties(hexcut_cli_repro PROPERTIES TIMEOUT 900 LABELS cli SKIP_RETURN_CODE 77)
   endif()
+  # Every reader on its fuzz corpus and regression inputs under a 1.5 GiB address-space limit:
+  # exit 0, or exit 2 in one line naming the file (never a bare std::bad_alloc).
+  add_test(NAME hexcut_cli_reader_memory
+    COMMAND ${HEXCUT_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/reader_memory_cli.sh $<TARGET_FILE:hexcut-info>
+      ${PROJECT_SOURCE_DIR}/examples/data ${CMAKE_CURRENT_SOURCE_DIR}/fuzz)
+  set_tests_properties(hexcut_cli_reader_memory PROPERTIES TIMEOUT 600 LABELS "cli;fuzz")
   if(EXISTS ${_hexcut_shared}/eval/gen_family.py)
     # One case of each random family (fixed seed), judged by the evaluator: never an invalid
     # mesh with exit 0 (scripts/families.sh runs whole batches).

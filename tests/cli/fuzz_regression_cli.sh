@@ -2,8 +2,8 @@
 # usage: fuzz_regression_cli.sh HEXCUT DATA_DIR FUZZ_DIR
 #
 # Every input the fuzz targets ever found (FUZZ_DIR/regression/<target>/*) through the command
-# line: the first byte picked the format (mesh: even VTK, odd MSH; tool: STL, OFF, OBJ, PLY),
-# the rest is the file. Each must give exit 2 and one stderr line within 5 s, and no output.
+# line, written back as its target read it (replay below). Each must give exit 2 and one stderr
+# line within 5 s, and no output.
 # Prints one line per input; exits 0 iff all are as listed.
 set -uo pipefail
 cut=${1:?usage: fuzz_regression_cli.sh HEXCUT DATA_DIR FUZZ_DIR}
@@ -20,21 +20,37 @@ run() {  # name mesh tool
   rm -f "$tmp/out.vtk"
   n=$((n + 1))
 }
-# replay TARGET: each finding written back with the extension its first byte picked, and run
-# as the mesh (with a good tool) or the tool (with a good mesh)
+# replay TARGET: each finding written back as the target read it (fuzz_mesh's and fuzz_tool's
+# first byte picked the format: mesh odd MSH, else bit 1 INP, else 'X' VTU, else VTK; tool STL,
+# OFF, OBJ, PLY; fuzz_inp's part after a "**>>" line is part.inp beside the deck; fuzz_vtu's and
+# fuzz_exodus's input is the file), and run as the mesh (with a good tool) or the tool (with a
+# good mesh)
 replay() {
-  local target=$1 f sel ext x
+  local target=$1 f sel ext x d
   for f in "$fuzz"/regression/$target/*; do
     [ -f "$f" ] || continue
+    d="$tmp/$target.$(basename "$f")"
+    mkdir -p "$d"
     sel=$(od -An -tu1 -N1 "$f" | tr -d ' ')
-    if [ "$target" = tool ]; then ext=(stl off obj ply); ext=${ext[$((sel & 3))]}; else ext=(vtk msh); ext=${ext[$((sel & 1))]}; fi
-    x="$tmp/$(basename "$f").$ext"
-    tail -c +2 "$f" > "$x"
+    case $target in
+      tool) ext=(stl off obj ply); x="$d/in.${ext[$((sel & 3))]}"; tail -c +2 "$f" > "$x" ;;
+      mesh)
+        if (( sel & 1 )); then ext=msh; elif (( sel & 2 )); then ext=inp; elif [ "$sel" -eq 88 ]; then ext=vtu; else ext=vtk; fi
+        x="$d/in.$ext"; tail -c +2 "$f" > "$x" ;;
+      vtu) x="$d/in.vtu"; cp "$f" "$x" ;;
+      exodus) x="$d/in.exo"; cp "$f" "$x" ;;
+      inp)
+        x="$d/in.inp"
+        /usr/bin/python3 -c '
+import sys
+deck, sep, part = open(sys.argv[1], "rb").read().partition(b"\n**>>\n")
+open(sys.argv[2], "wb").write(deck)
+if sep: open(sys.argv[3], "wb").write(part)' "$f" "$x" "$d/part.inp" ;;
+    esac
     if [ "$target" = tool ]; then run "tool $(basename "$f")" "$data/plate.vtk" "$x"
-    else run "mesh $(basename "$f")" "$x" "$data/cylinder.stl"; fi
+    else run "$target $(basename "$f")" "$x" "$data/cylinder.stl"; fi
   done
 }
-replay tool
-replay mesh
+for t in tool mesh vtu inp exodus; do replay $t; done
 echo "$n inputs"
 exit $fail
