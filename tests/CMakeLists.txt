@@ -132,13 +132,12 @@ if(HEXCUT_BUILD_EXAMPLES AND HEXCUT_WITH_CGAL)
     COMMAND ${HEXCUT_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/signal_cli.sh $<TARGET_FILE:hexcut-cli>)
   set_tests_properties(hexcut_cli_signal PROPERTIES TIMEOUT 300 LABELS cli)
 
-  if(EXISTS ${_hexcut_shared}/repro/inputs)
-    # Inputs that once crashed, hung, over-read or cut invalidly: each ends as listed.
-    add_test(NAME hexcut_cli_repro
-      COMMAND ${HEXCUT_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/repro_cli.sh
-        $<TARGET_FILE:hexcut-cli> ${_hexcut_shared}/repro)
-    set_tests_properties(hexcut_cli_repro PROPERTIES TIMEOUT 900 LABELS cli SKIP_RETURN_CODE 77)
-  endif()
+  # Inputs that once crashed, hung, over-read, ran out of memory or cut invalidly
+  # (../shared/repro): each ends as its row says; skipped in one line without them.
+  add_test(NAME hexcut_cli_repro
+    COMMAND ${HEXCUT_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/repro_cli.sh
+      $<TARGET_FILE:hexcut-cli> ${_hexcut_shared}/repro)
+  set_tests_properties(hexcut_cli_repro PROPERTIES TIMEOUT 1200 LABELS cli SKIP_RETURN_CODE 77)
   # Every reader on its fuzz corpus and regression inputs under a 1.5 GiB address-space limit:
   # exit 0, or exit 2 in one line naming the file (never a bare std::bad_alloc).
   add_test(NAME hexcut_cli_reader_memory
