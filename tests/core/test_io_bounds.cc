@@ -10,6 +10,7 @@
 #include <hexcut/Cut/internal/BoundaryModel.hh>
 #include <hexcut/IO/ReadMesh.hh>
 
+#include <csignal>
 #include <cstdio>
 #include <fcntl.h>
 #include <filesystem>
@@ -213,6 +214,49 @@ TEST_CASE("io: the netCDF and Exodus libraries never print: one IoError line is 
     CHECK(msg.rfind(p + ": ", 0) == 0);
     CHECK(msg.find('\n') == std::string::npos);
   }
+}
+
+TEST_CASE("io: a netCDF-4 file is read in a child process: its crash, its hang and its refusal are one IoError here") {
+  const std::string p = at("child.exo");
+  CHECK(error_of([&] {
+    hexcut::detail::read_in_child(p, 10, [] {
+      std::raise(SIGSEGV);
+      return MeshData{};
+    });
+  }) == p + ": open: corrupt netCDF-4 (HDF5) file: the HDF5 library crashed reading it (signal 11)");
+  CHECK(error_of([&] {
+    hexcut::detail::read_in_child(p, 1, [] {
+      ::sleep(5);
+      return MeshData{};
+    });
+  }) == p + ": open: corrupt netCDF-4 (HDF5) file: the HDF5 library did not finish reading it in 1 s");
+  CHECK(error_of([&] { hexcut::detail::read_in_child(p, 10, [&]() -> MeshData { throw IoError(p, "block 3", "why"); }); }) ==
+        p + ": block 3: why");
+  // the mesh comes back whole: points, hexes, arrays, names, sets, the element type
+  MeshData m = hexcut::make_grid(2, 2, 1);
+  m.point_data = {{"T", 1, false, std::vector<double>(m.points.size(), 0.5)}};
+  m.cell_data = {{"gmsh:physical", 1, true, {1, 2, 1, 2}}, {"s", 2, false, {1, 2, 3, 4, 5, 6, 7, 8}}};
+  m.group_names = {{3, 1, "steel"}, {2, -4, ""}};
+  m.node_sets = {{"n", {0, 5}}};
+  m.element_sets = {{"e", {3}}};
+  m.side_sets = {{"s", {{0, 0}, {3, 5}}}};
+  m.element_type = "C3D8R";
+  const MeshData r = hexcut::detail::read_in_child(p, 10, [&] { return m; });
+  CHECK(r.points == m.points);
+  CHECK(r.hexes == m.hexes);
+  REQUIRE(r.cell_data.size() == 2);
+  CHECK((r.cell_data[1].name == "s" && r.cell_data[1].n_components == 2 && r.cell_data[1].values == m.cell_data[1].values));
+  CHECK(r.cell_data[0].integral);
+  REQUIRE(r.group_names.size() == 2);
+  CHECK((r.group_names[1].dim == 2 && r.group_names[1].tag == -4 && r.group_names[1].name.empty()));
+  CHECK(r.node_sets[0].nodes == m.node_sets[0].nodes);
+  CHECK(r.element_sets[0].cells == m.element_sets[0].cells);
+  CHECK(r.side_sets[0].sides == m.side_sets[0].sides);
+  CHECK(r.element_type == "C3D8R");
+  // and bytes cut short are refused, not read past
+  const std::string wire = hexcut::detail::MeshDataWire::pack(m);
+  CHECK(error_of([&] { hexcut::detail::MeshDataWire::unpack(p, wire.substr(0, wire.size() / 2)); }) ==
+        p + ": open: the child process that read the file sent a malformed mesh");
 }
 
 TEST_CASE("io: Exodus nodal variables of meshio's layout (time, nodes, components) read as one array") {

@@ -16,11 +16,21 @@
 ///    most 1032 times that (deflate's limit). A netCDF-4 file that declares more (HDF5 reads
 ///    chunks never written as fill values) is refused as declaring more than it holds.
 /// So memory stays in proportion to the file, and every refusal is one IoError naming the file.
+///
+/// The HDF5 library under netCDF-4 crashes on some malformed files (a free of a bad pointer
+/// while it lists a group's links, found by fuzz_exodus), which no check before it can rule
+/// out, and which may corrupt the heap without a signal. So a netCDF-4 file is read in a child
+/// process (fork) that passes the mesh, or its one-line refusal, back through a pipe: killed by
+/// a signal, or not done within a time in proportion to the file, the file is refused, and the
+/// calling process never runs HDF5 on it.
 #include <hexcut/IO/IOCommon.hh>
 #include <hexcut/IO/MeshData.hh>
 
 #include <algorithm>
 #include <array>
+#include <cerrno>
+#include <chrono>
+#include <csignal>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
@@ -32,10 +42,28 @@
 #include <type_traits>
 #include <vector>
 #include <cctype>
+#include <fcntl.h>
+#include <new>
+#include <poll.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #if defined(HEXCUT_WITH_EXODUS)
 #include <netcdf.h>
 #include <netcdf_filter.h>
+#endif
+// Under ASan or UBSan a child's report would run the parent's death callbacks (libFuzzer's
+// writes a crash file): the child sets its own.
+#if defined(__SANITIZE_ADDRESS__)
+#define HEXCUT_SANITIZED_CHILD 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(undefined_behavior_sanitizer)
+#define HEXCUT_SANITIZED_CHILD 1
+#endif
+#endif
+#if defined(HEXCUT_SANITIZED_CHILD)
+#include <sanitizer/common_interface_defs.h>
 #endif
 
 namespace hexcut {
@@ -195,6 +223,191 @@ private:
   std::uint64_t fixed_end_ = 0, rec_size_ = 0, rec_last_ = ~0ULL, rec_last_bytes_ = 0;
 };
 
+/// MeshData to bytes and back, to pass a mesh from a child process to its parent (both the
+/// same program: native sizes and byte order). Unpacking checks every count against the bytes
+/// left and every index against what it indexes, as a reader does.
+class MeshDataWire {
+public:
+  static std::string pack(const MeshData& _m) {
+    std::string o;
+    put(o, _m.points.size());
+    o.append(reinterpret_cast<const char*>(_m.points.data()), _m.points.size() * sizeof(Vec3));
+    put(o, _m.hexes.size());
+    o.append(reinterpret_cast<const char*>(_m.hexes.data()), _m.hexes.size() * sizeof(std::array<int, 8>));
+    for (const auto* arrays : {&_m.point_data, &_m.cell_data}) {
+      put(o, arrays->size());
+      for (const DataArray& a : *arrays) {
+        text(o, a.name);
+        put(o, std::uint64_t(a.n_components));
+        put(o, std::uint64_t(a.integral));
+        put(o, a.values.size());
+        o.append(reinterpret_cast<const char*>(a.values.data()), a.values.size() * sizeof(double));
+      }
+    }
+    put(o, _m.group_names.size());
+    for (const GroupName& g : _m.group_names) { put(o, std::uint64_t(std::int64_t(g.dim))); put(o, std::uint64_t(std::int64_t(g.tag))); text(o, g.name); }
+    auto ints = [&](const std::string& _name, const std::vector<int>& _v) {
+      text(o, _name);
+      put(o, _v.size());
+      o.append(reinterpret_cast<const char*>(_v.data()), _v.size() * sizeof(int));
+    };
+    put(o, _m.node_sets.size());
+    for (const NodeSet& n : _m.node_sets) ints(n.name, n.nodes);
+    put(o, _m.element_sets.size());
+    for (const ElementSet& e : _m.element_sets) ints(e.name, e.cells);
+    put(o, _m.side_sets.size());
+    for (const SideSet& ss : _m.side_sets) {
+      text(o, ss.name);
+      put(o, ss.sides.size());
+      o.append(reinterpret_cast<const char*>(ss.sides.data()), ss.sides.size() * sizeof(std::array<int, 2>));
+    }
+    text(o, _m.element_type);
+    return o;
+  }
+
+  static MeshData unpack(const std::string& _path, const std::string& _b) {
+    Reader r{_path, _b};
+    MeshData m;
+    r.array(m.points, r.count(sizeof(Vec3)));
+    r.array(m.hexes, r.count(sizeof(std::array<int, 8>)));
+    for (auto* arrays : {&m.point_data, &m.cell_data}) {
+      arrays->resize(r.count(24));
+      for (DataArray& a : *arrays) {
+        a.name = r.text();
+        a.n_components = int(std::min<std::uint64_t>(r.get(), 1000));
+        a.integral = r.get() != 0;
+        r.array(a.values, r.count(sizeof(double)));
+      }
+    }
+    m.group_names.resize(r.count(24));
+    for (GroupName& g : m.group_names) { g.dim = int(std::int64_t(r.get())); g.tag = int(std::int64_t(r.get())); g.name = r.text(); }
+    m.node_sets.resize(r.count(16));
+    for (NodeSet& n : m.node_sets) { n.name = r.text(); r.array(n.nodes, r.count(sizeof(int))); }
+    m.element_sets.resize(r.count(16));
+    for (ElementSet& e : m.element_sets) { e.name = r.text(); r.array(e.cells, r.count(sizeof(int))); }
+    m.side_sets.resize(r.count(16));
+    for (SideSet& ss : m.side_sets) { ss.name = r.text(); r.array(ss.sides, r.count(sizeof(std::array<int, 2>))); }
+    m.element_type = r.text();
+    check_hexes(_path, m, [](std::size_t c) { return "element " + std::to_string(c + 1); });
+    // (arrays and sets: check_for_write() checks them before any writer indexes with them)
+    return m;
+  }
+
+private:
+  static void put(std::string& _o, std::uint64_t _v) { _o.append(reinterpret_cast<const char*>(&_v), sizeof _v); }
+  static void text(std::string& _o, const std::string& _s) { put(_o, _s.size()); _o += _s; }
+  struct Reader {
+    const std::string& path;
+    const std::string& b;
+    std::size_t at = 0;
+    [[noreturn]] void fail() const { throw IoError(path, "open", "the child process that read the file sent a malformed mesh"); }
+    std::uint64_t get() {
+      std::uint64_t v;
+      if (b.size() - at < sizeof v) fail();
+      std::memcpy(&v, b.data() + at, sizeof v);
+      at += sizeof v;
+      return v;
+    }
+    std::size_t count(std::size_t _each) {
+      const std::uint64_t n = get();
+      if (n > (b.size() - at) / _each) fail();
+      return std::size_t(n);
+    }
+    std::string text() {
+      const std::size_t n = count(1);
+      std::string s = b.substr(at, n);
+      at += n;
+      return s;
+    }
+    template <class T>
+    void array(std::vector<T>& _v, std::size_t _n) {
+      _v.resize(_n);
+      if (_n > 0) std::memcpy(static_cast<void*>(_v.data()), b.data() + at, _n * sizeof(T));
+      at += _n * sizeof(T);
+    }
+  };
+};
+
+/// `_read()` (which returns a MeshData) run in a child process, its mesh or its IoError passed
+/// back through a pipe (see the file comment): the parent never runs it. Killed by a signal,
+/// or not done within `_seconds`, the file is refused. Without a child (fork fails) it runs here.
+template <class Read>
+MeshData read_in_child(const std::string& _path, double _seconds, Read&& _read) {
+  int fds[2];
+  if (::pipe(fds) != 0) return _read();
+  std::fflush(nullptr);  // the child exits without flushing: nothing of ours is written twice
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(fds[0]);
+    ::close(fds[1]);
+    return _read();
+  }
+  if (pid == 0) {
+    ::close(fds[0]);
+    // the parent's handlers are not the child's: a crash or a signal just ends it, and what
+    // the C libraries print then ("free(): invalid pointer") is nobody's line
+    for (int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT, SIGINT, SIGTERM, SIGHUP}) std::signal(sig, SIG_DFL);
+    const int null = ::open("/dev/null", O_WRONLY);
+    if (null >= 0) { ::dup2(null, 1); ::dup2(null, 2); ::close(null); }
+#if defined(HEXCUT_SANITIZED_CHILD)
+    __sanitizer_set_death_callback([] { ::_exit(134); });  // a sanitizer's report ends the child, not the fuzzer
+#endif
+    std::string out;
+    try {
+      out = "M" + MeshDataWire::pack(_read());
+    } catch (const IoError& e) {
+      out = "E" + std::string(1, char(std::min<std::size_t>(e.where().size(), 255))) + e.where().substr(0, 255) + e.reason();
+    } catch (const std::bad_alloc&) {
+      out = "A";
+    } catch (const std::exception& e) {
+      out = std::string("X") + e.what();
+    }
+    for (std::size_t done = 0; done < out.size();) {
+      const ssize_t w = ::write(fds[1], out.data() + done, out.size() - done);
+      if (w <= 0 && errno != EINTR) break;
+      if (w > 0) done += std::size_t(w);
+    }
+    ::_exit(0);
+  }
+  ::close(fds[1]);
+  std::string in;
+  const auto t0 = std::chrono::steady_clock::now();
+  bool timed_out = false;
+  for (char buf[1 << 16];;) {
+    const double left = _seconds - std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (left <= 0) { timed_out = true; break; }
+    pollfd p{fds[0], POLLIN, 0};
+    const int ready = ::poll(&p, 1, int(std::min(left, 1.0) * 1000) + 1);
+    if (ready < 0 && errno == EINTR) continue;
+    if (ready <= 0) continue;
+    const ssize_t n = ::read(fds[0], buf, sizeof buf);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    in.append(buf, std::size_t(n));
+  }
+  ::close(fds[0]);
+  if (timed_out) ::kill(pid, SIGKILL);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {}
+  if (timed_out)
+    throw IoError(_path, "open", "corrupt netCDF-4 (HDF5) file: the HDF5 library did not finish reading it in " +
+                                     std::to_string(int(_seconds)) + " s");
+  if (WIFSIGNALED(status) || in.empty())
+    throw IoError(_path, "open", "corrupt netCDF-4 (HDF5) file: the HDF5 library crashed reading it" +
+                                     (WIFSIGNALED(status) ? " (signal " + std::to_string(WTERMSIG(status)) + ")" : std::string()));
+  switch (in[0]) {
+    case 'M': return MeshDataWire::unpack(_path, in.substr(1));
+    case 'E': {
+      const std::size_t n = in.size() > 1 ? std::size_t(static_cast<unsigned char>(in[1])) : 0;
+      if (in.size() < 2 + n) break;
+      throw IoError(_path, in.substr(2, n), in.substr(2 + n));
+    }
+    case 'A': throw std::bad_alloc();
+    case 'X': throw Error(in.substr(1));
+  }
+  throw IoError(_path, "open", "the child process that read the file sent a malformed answer");
+}
+
 #if defined(HEXCUT_WITH_EXODUS)
 /// An Exodus II file read through netCDF: every dimension bounded, every read of an exact
 /// shape, every byte charged to the file's size (see the file comment).
@@ -205,7 +418,28 @@ public:
   ExodusReader(const ExodusReader&) = delete;
   ExodusReader& operator=(const ExodusReader&) = delete;
 
+  /// The mesh; a netCDF-4 file is read by a child process (read_in_child).
   MeshData run() {
+    if (!hdf5_file()) return read();
+    // ample for any file the byte budget lets through (at most 1032 times the file's bytes of
+    // compressed data are read)
+    std::error_code ec;
+    const double seconds = 30.0 + double(std::filesystem::file_size(path_, ec)) / 1.0e6;
+    return read_in_child(path_, seconds, [&] { return ExodusReader(path_).read(); });
+  }
+
+private:
+  /// Whether the file starts as HDF5 (netCDF-4) does.
+  bool hdf5_file() const {
+    std::string head(8, '\0');
+    std::FILE* f = std::fopen(path_.c_str(), "rb");
+    if (!f) return false;
+    head.resize(std::fread(&head[0], 1, head.size(), f));
+    std::fclose(f);
+    return netcdf_kind(head) == NetcdfKind::Hdf5;
+  }
+
+  MeshData read() {
     open();
     if (dim("num_dim") != 3) fail("header", std::to_string(dim("num_dim")) + "-D mesh; only 3-D hex meshes are read");
     nn_ = dim("num_nodes", false);
@@ -223,7 +457,6 @@ public:
     return std::move(m_);
   }
 
-private:
   /// deflate cannot shrink data more than this: the most compressed data a file can hold
   static constexpr std::uint64_t max_inflation = 1032;
   /// In a wanted shape: any length; in a read's extent: the whole dimension.
