@@ -448,6 +448,19 @@ TEST_CASE("io: VTU appended arrays cannot share bytes to multiply the file's siz
         std::string::npos);
 }
 
+TEST_CASE("io: integral arrays beyond an int keep their values through the mesh") {
+  // an Exodus variable of whole numbers up to 2e10 (fuzz_exodus): cast to an int property, UB
+  MeshData m = hexcut::make_grid(2, 1, 1);
+  m.cell_data = {{"id", 1, true, {2.147483648e10, 7}}, {"small", 1, true, {-3, 4}}};
+  const MeshData r = hexcut::to_data(hexcut::to_mesh(m));
+  REQUIRE(r.cell_data.size() == 2);
+  for (const auto& a : r.cell_data) {
+    CAPTURE(a.name);
+    CHECK(a.values == (a.name == "id" ? std::vector<double>{2.147483648e10, 7} : std::vector<double>{-3, 4}));
+    CHECK(a.integral == (a.name == "small"));
+  }
+}
+
 TEST_CASE("io: the boundary model of a mesh with a non-manifold spot prints nothing (OpenMesh would)") {
   // two hexes sharing one edge only: their boundary triangles cannot all be linked
   MeshData d;

@@ -7,6 +7,7 @@
 #include <hexcut/IO/CutSets.hh>
 #include <hexcut/IO/MeshData.hh>
 #include <algorithm>
+#include <limits>
 
 namespace hexcut {
 
@@ -19,7 +20,11 @@ void import_array(Mesh& _m, const DataArray& _a, std::size_t _n) {
     else return _m.property(_m.template add_cell_property<T>(_a.name, def));
   };
   const int c = _a.n_components;
-  if (c == 1 && _a.integral) { auto& p = add(int(0)); for (std::size_t i = 0; i < _n; ++i) p[i] = int(_a.values[i]); }
+  // integral values beyond an int (a file may hold ids up to 2^53) stay doubles
+  const bool ints = c == 1 && _a.integral && std::all_of(_a.values.begin(), _a.values.begin() + std::ptrdiff_t(_n), [](double _v) {
+    return _v >= double(std::numeric_limits<int>::min()) && _v <= double(std::numeric_limits<int>::max());
+  });
+  if (ints) { auto& p = add(int(0)); for (std::size_t i = 0; i < _n; ++i) p[i] = int(_a.values[i]); }
   else if (c == 1) { auto& p = add(double(0)); for (std::size_t i = 0; i < _n; ++i) p[i] = _a.values[i]; }
   else if (c == 3) { auto& p = add(Vec3(0, 0, 0)); for (std::size_t i = 0; i < _n; ++i) p[i] = Vec3(_a.values[3 * i], _a.values[3 * i + 1], _a.values[3 * i + 2]); }
   else { auto& p = add(std::vector<double>()); for (std::size_t i = 0; i < _n; ++i) p[i].assign(_a.values.begin() + i * c, _a.values.begin() + (i + 1) * c); }
