@@ -22,7 +22,9 @@
 /// out, and which may corrupt the heap without a signal. So a netCDF-4 file is read in a child
 /// process (fork) that passes the mesh, or its one-line refusal, back through a pipe: killed by
 /// a signal, or not done within a time in proportion to the file, the file is refused, and the
-/// calling process never runs HDF5 on it.
+/// calling process never runs HDF5 on it. (HDF5 sizes its own chunk buffers from the chunk
+/// index, which a corrupt file may make huge: that memory is the child's, outside the budget
+/// above; under a memory limit the allocation fails and the read is refused as an HDF error.)
 #include <hexcut/IO/IOCommon.hh>
 #include <hexcut/IO/MeshData.hh>
 
