@@ -246,8 +246,16 @@ std::optional<std::string> CgalKernelT<ToolMeshT>::self_intersection(const ToolM
   std::sort(pairs.begin(), pairs.end());
   const auto& p = pairs.front();
   const auto t0 = detail::cgal_face_triangle(_tool, p.first), t1 = detail::cgal_face_triangle(_tool, p.second);
+  // the place, constructed exactly: built with inexact constructions, the intersection of two
+  // nearly degenerate triangles can be NaN, and the exact predicates CGAL then runs on it raise
+  // SIGFPE in GMP (a tool with one vertex's coordinate negated did)
+  using EK = CGAL::Exact_predicates_exact_constructions_kernel;
+  const CGAL::Cartesian_converter<K, EK> exact;
   Vec3 at = to_vec3(CGAL::centroid(t0));
-  if (const auto r = CGAL::intersection(t0, t1)) at = to_vec3(boost::apply_visitor(detail::CgalAnyPoint<K>(), *r));
+  if (const auto r = CGAL::intersection(exact(t0), exact(t1))) {
+    const EK::Point_3 q = boost::apply_visitor(detail::CgalAnyPoint<EK>(), *r);
+    at = Vec3(CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z()));
+  }
   std::ostringstream s;
   s << "self-intersecting: " << pairs.size() << " pair(s) of faces intersect, e.g. faces " << p.first.idx()
     << " and " << p.second.idx() << " at " << detail::tool_fmt_point(at);
