@@ -367,8 +367,7 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const std::exception& e) {
     // the commit group has removed the temporaries; no file was replaced
-    std::string msg = e.what();
-    for (auto& c : msg) if (c == '\n') c = ' ';
+    const std::string msg = hexcut::detail::one_line(e.what());  // a file's bytes may be in it
     std::fprintf(stderr, "hexcut: %s\n", msg.c_str());
     return 2;
   }

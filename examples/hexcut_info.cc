@@ -116,8 +116,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "hexcut-info: %s: out of memory while reading it\n", at_file.c_str());
     return 2;
   } catch (const std::exception& e) {
-    std::string msg = e.what();
-    for (auto& c : msg) if (c == '\n') c = ' ';
+    const std::string msg = hexcut::detail::one_line(e.what());  // a file's bytes may be in it
     std::fprintf(stderr, "hexcut-info: %s\n", msg.c_str());
     return 2;
   }

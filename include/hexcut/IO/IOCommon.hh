@@ -92,6 +92,24 @@ inline std::string quote_text(std::string_view _s) {
   return out + "'";
 }
 
+/// A message as one printable line: line breaks and tabs become spaces, other control
+/// characters (a file's bytes quoted in a message) become \xNN, so a terminal or a log reader
+/// sees exactly one line.
+inline std::string one_line(const std::string& _msg) {
+  std::string out;
+  out.reserve(_msg.size());
+  for (char ch : _msg) {
+    const unsigned char c = static_cast<unsigned char>(ch);
+    if (c == '\n' || c == '\r' || c == '\t') out += ' ';
+    else if (c < 32 || c == 127) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02x", c);
+      out += hex;
+    } else out += ch;
+  }
+  return out;
+}
+
 /// Cursor over a file in memory. Every read is bounds-checked; every failure is an IoError whose
 /// location is "line N" (ASCII files; computed only when an error happens) or "byte N" (binary).
 class Cursor {

@@ -387,7 +387,7 @@ inline PolygonSoup parse_ply(const std::string& _path, const std::string& _data)
     auto bad = [&](const std::string& _why) {
       std::string l;
       for (const auto& w : t) l += (l.empty() ? "" : " ") + w;
-      throw IoError(_path, "line " + std::to_string(lines[i].first), "bad PLY header line '" + l + "': " + _why);
+      throw IoError(_path, "line " + std::to_string(lines[i].first), "bad PLY header line " + quote_text(l) + ": " + _why);
     };
     if (t[0] == "end_header") { end_header = i; break; }
     if (t[0] == "comment" || t[0] == "obj_info") continue;
@@ -419,7 +419,7 @@ inline PolygonSoup parse_ply(const std::string& _path, const std::string& _data)
         elems.back().props.push_back({t[2], t[1], "", false});
       }
     } else {
-      bad("unknown keyword '" + t[0] + "'");
+      bad("unknown keyword " + quote_text(t[0]));
     }
   }
   if (!have_format && end_header != 0) throw IoError(_path, "line 2", "PLY header without a format line");
