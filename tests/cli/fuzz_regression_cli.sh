@@ -2,8 +2,10 @@
 # usage: fuzz_regression_cli.sh HEXCUT DATA_DIR FUZZ_DIR
 #
 # Every input the fuzz targets ever found (FUZZ_DIR/regression/<target>/*) through the command
-# line, written back as its target read it (replay below). Each must give exit 2 and one stderr
-# line within 5 s, and no output.
+# line, written back as its target read it (replay below). Each must end within 5 s in exit 2
+# or 3 with one stderr line and no output (most findings are bad files), or in exit 0 with
+# nothing on stderr and the output written (a finding that was a good file, such as undefined
+# behaviour on valid data).
 # Prints one line per input; exits 0 iff all are as listed.
 set -uo pipefail
 cut=${1:?usage: fuzz_regression_cli.sh HEXCUT DATA_DIR FUZZ_DIR}
@@ -15,7 +17,8 @@ run() {  # name mesh tool
   local name=$1 rc lines
   timeout 5 "$cut" "$2" "$3" -o "$tmp/out.vtk" -q > /dev/null 2> "$tmp/err"; rc=$?
   lines=$(grep -c . "$tmp/err")
-  if [ $rc -eq 2 ] && [ "$lines" -eq 1 ] && [ ! -e "$tmp/out.vtk" ]; then ok "$name: rc 2, $(head -c 100 "$tmp/err")"
+  if { [ $rc -eq 2 ] || [ $rc -eq 3 ]; } && [ "$lines" -eq 1 ] && [ ! -e "$tmp/out.vtk" ]; then ok "$name: rc $rc, $(head -c 100 "$tmp/err")"
+  elif [ $rc -eq 0 ] && [ "$lines" -eq 0 ] && [ -e "$tmp/out.vtk" ]; then ok "$name: rc 0, a valid cut"
   else bad "$name" "rc $rc (124: over 5 s), $lines stderr lines$([ -e "$tmp/out.vtk" ] && echo ', output written')"; fi
   rm -f "$tmp/out.vtk"
   n=$((n + 1))
