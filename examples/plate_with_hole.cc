@@ -160,16 +160,18 @@ int main(int argc, char** argv) {
 
   ::mkdir(a.out.c_str(), 0777);
   hexcut::write_inp(a.out + "/mesh.inp", out);
-  {
-    std::ofstream job(a.out + "/plate.inp");
-    job << "*INCLUDE, INPUT=mesh.inp\n"
-           "*MATERIAL, NAME=UNIT\n*ELASTIC\n1.0, 0.3\n"
-           "*SOLID SECTION, ELSET=EALL, MATERIAL=UNIT\n"
-           "*STEP\n*STATIC\n"
-           "*BOUNDARY\nfixed_x0, 1, 1, 0.0\nfix_y, 2, 2, 0.0\nfix_z, 3, 3, 0.0\n"
-           "*DSLOAD\nload_x3, P, -1.0\n"  // negative pressure: unit traction outward
-           "*NODE FILE\nS\n*END STEP\n";
-    if (!job) fail(2, "cannot write " + a.out + "/plate.inp");
+  // written as every hexcut file is: a scratch file created exclusively, then renamed
+  try {
+    hexcut::write_text_file(a.out + "/plate.inp",
+                            "*INCLUDE, INPUT=mesh.inp\n"
+                            "*MATERIAL, NAME=UNIT\n*ELASTIC\n1.0, 0.3\n"
+                            "*SOLID SECTION, ELSET=EALL, MATERIAL=UNIT\n"
+                            "*STEP\n*STATIC\n"
+                            "*BOUNDARY\nfixed_x0, 1, 1, 0.0\nfix_y, 2, 2, 0.0\nfix_z, 3, 3, 0.0\n"
+                            "*DSLOAD\nload_x3, P, -1.0\n"  // negative pressure: unit traction outward
+                            "*NODE FILE\nS\n*END STEP\n");
+  } catch (const hexcut::IoError& e) {
+    fail(2, e.what());
   }
   const std::string cmd = "cd '" + a.out + "' && '" + a.ccx + "' -i plate > ccx.log 2>&1";
   if (std::system(cmd.c_str()) != 0) fail(2, "ccx failed (see " + a.out + "/ccx.log)");
