@@ -135,18 +135,23 @@ if(HEXCUT_BUILD_EXAMPLES AND HEXCUT_WITH_CGAL)
     COMMAND ${HEXCUT_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/signal_cli.sh $<TARGET_FILE:hexcut-cli>)
   set_tests_properties(hexcut_cli_signal PROPERTIES TIMEOUT 300 LABELS cli)
 
-  # The checks below read ../shared (the evaluator, its cases, the reproducers) and are
-  # registered only where it is: a clone without it says so here, once.
+  # The checks below read ../shared (the evaluator, its cases, the reproducers); a clone
+  # without it says so here, once.
   if(NOT IS_DIRECTORY ${_hexcut_shared})
     message(STATUS "hexcut: ${_hexcut_shared} not found: the evaluator checks (repro, families, info vs eval, nages) are skipped")
   endif()
-  if(EXISTS ${_hexcut_shared}/repro/inputs)
-    # Inputs that once crashed, hung, over-read or cut invalidly: each ends as listed.
-    add_test(NAME hexcut_cli_repro
-      COMMAND ${HEXCUT_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/repro_cli.sh
-        $<TARGET_FILE:hexcut-cli> ${_hexcut_shared}/repro)
-    set_tests_properties(hexcut_cli_repro PROPERTIES TIMEOUT 900 LABELS cli SKIP_RETURN_CODE 77)
-  endif()
+  # Inputs that once crashed, hung, over-read, ran out of memory or cut invalidly
+  # (../shared/repro): each ends as its row says; skipped in one line without them.
+  add_test(NAME hexcut_cli_repro
+    COMMAND ${HEXCUT_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/repro_cli.sh
+      $<TARGET_FILE:hexcut-cli> ${_hexcut_shared}/repro)
+  set_tests_properties(hexcut_cli_repro PROPERTIES TIMEOUT 1200 LABELS cli SKIP_RETURN_CODE 77)
+  # Every reader on its fuzz corpus and regression inputs under a 1.5 GiB address-space limit:
+  # exit 0, or exit 2 in one line naming the file (never a bare std::bad_alloc).
+  add_test(NAME hexcut_cli_reader_memory
+    COMMAND ${HEXCUT_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/reader_memory_cli.sh $<TARGET_FILE:hexcut-info>
+      ${PROJECT_SOURCE_DIR}/examples/data ${CMAKE_CURRENT_SOURCE_DIR}/fuzz)
+  set_tests_properties(hexcut_cli_reader_memory PROPERTIES TIMEOUT 600 LABELS "cli;fuzz")
   if(EXISTS ${_hexcut_shared}/eval/gen_family.py)
     # One case of each random family (fixed seed), judged by the evaluator: never an invalid
     # mesh with exit 0 (scripts/families.sh runs whole batches).
