@@ -132,6 +132,14 @@ if(HEXCUT_BUILD_EXAMPLES AND HEXCUT_WITH_CGAL)
     COMMAND ${HEXCUT_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/signal_cli.sh $<TARGET_FILE:hexcut-cli>)
   set_tests_properties(hexcut_cli_signal PROPERTIES TIMEOUT 300 LABELS cli)
 
+  # The real-parts classes in six synthetic cases (no download): never an invalid mesh with exit 0,
+  # no crash, no hang (60 s a case); the table shows quality and fidelity. REALPARTS_STRICT=1 in the
+  # environment also requires fidelity. The whole corpus: scripts/realparts.sh.
+  add_test(NAME hexcut_cli_realparts
+    COMMAND ${HEXCUT_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/realparts_ctest.sh
+      $<TARGET_FILE:hexcut-cli> ${_hexcut_shared}/eval ${CMAKE_CURRENT_BINARY_DIR}/realparts)
+  set_tests_properties(hexcut_cli_realparts PROPERTIES TIMEOUT 600 LABELS "cli;realparts" SKIP_RETURN_CODE 77)
+
   if(EXISTS ${_hexcut_shared}/repro/inputs)
     # Inputs that once crashed, hung, over-read or cut invalidly: each ends as listed.
     add_test(NAME hexcut_cli_repro
