@@ -52,6 +52,16 @@ def judge_case(case_dir, out_dir, rc, secs):
     res = dict(name=name, mesh=case["mesh_source"]["id"], tool=case["tool_source"]["id"], mode=case["mode"],
                classes=case.get("classes", []), judge=case.get("judge"), rc=rc, seconds=secs,
                n_hex_in=case["n_hex_input"], stderr=err[:5], stderr_lines=len(err))
+    prog = []
+    try:
+        with open(os.path.join(out_dir, name + ".progress"), errors="replace") as f:
+            for ln in f:
+                m = re.match(r"hexcut: ([0-9.]+) s: (.*)", ln.strip())
+                if m:
+                    prog.append([float(m.group(1)), m.group(2)])
+    except OSError:
+        pass
+    res["progress"] = prog
     res["report"] = dict(
         valid=rep.get("valid"), invalid_reason=rep.get("invalid_reason"), n_hex_out=rep.get("n_hex_out"),
         refined_hexes=rep.get("refined_hexes"), relaxed=len(rep.get("relaxed") or []),
@@ -81,7 +91,8 @@ def judge_case(case_dir, out_dir, rc, secs):
     thr.update(case.get("pass", {}))
     v, why = None, []
     if rc == 124:
-        v, why = "TIMEOUT", ["no answer within the time limit"]
+        v, why = "TIMEOUT", ["no answer in %.0f s" % secs + (", last stage %s (from %.1f s)" % (prog[-1][1], prog[-1][0])
+                                                           if prog else "")]
     elif rc >= 128 or rc >= 4:
         v, why = "CRASH", ["exit %d" % rc]
     elif rc == 3:
