@@ -19,7 +19,8 @@ Placement (everything drawn from random.Random("realparts:<name>:<attempt>")):
     side     on a side (the boundary node farthest along a random direction), about half inside,
     pocket   the same but pushed in: a pocket open on one side, several cells deep,
     through  at the middle of the mesh, large enough to come out on two sides,
-    reenter  mostly outside, large: the tool leaves the mesh and comes back into it.
+    reenter  mostly outside, large: the tool leaves the mesh and comes back into it (from the
+             20th attempt on, closer to the mesh).
   A draw is rejected (next attempt) unless 5-95 % of the tool's surface is outside the mesh (a cut,
   not a void, and touching), at most 60 % of the hex centroids are inside the tool, and either
   >= 0.3 % are or >= 10 % of the tool's surface is inside (a thin tool may hold no centroid).
@@ -79,6 +80,10 @@ PAIRS = [
     ("tubes_hinge_reenter", "gmsh_tubes_fullhex", "hinge", "reenter", 30, "poor,curved,reenter"),
     ("tubes_cubespikes_side", "gmsh_tubes_fullhex", "cubespikes", "side", 10, "poor,curved,small_features"),
     ("tubes_partstep_pocket", "gmsh_tubes_fullhex", "part_step", "pocket", 12, "poor,curved,small_features"),
+    ("hueeber1_pump_side", "hueeber1_plates", "pump_carter", "side", 22, "multiblock,thin,small_features"),
+    ("rockerarm_pump_side", "rockerarm_polycube", "pump_carter", "side", 18, "curved,valence,small_features"),
+    ("ellipsoid_cylinder_through", "ellipsoid_polycube", "cylinder_brep", "through", 24, "curved,valence,control"),
+    ("exomerge_cylinder_side", "exomerge_5block", "cylinder_brep", "side", 8, "multiblock,control"),
 ]
 
 # OCC domains of the meshes that have one (box and block domains are found from the mesh)
@@ -235,7 +240,7 @@ def tessellate(builder, h, path):
     return pts, tris
 
 
-def place(rng, mesh, tool, mode, size):
+def place(rng, mesh, tool, mode, size, attempt=0):
     """(scale, rotation, translation, notes) of one draw."""
     h = mesh.h
     s = size * h / tool.diag
@@ -252,6 +257,8 @@ def place(rng, mesh, tool, mode, size):
         d /= np.linalg.norm(d)
         anchor = B[np.argmax((B - c0) @ d)]
         u = dict(side=rng.uniform(-0.15, 0.25), pocket=rng.uniform(-0.55, -0.3), reenter=rng.uniform(0.45, 0.7))[mode]
+        if mode == "reenter" and attempt >= 20:  # 20 draws missed the mesh: come closer
+            u = rng.uniform(0.1, 0.4)
         t = anchor + d * Rt * u
     elif mode == "through":
         k = rng.randrange(len(mesh.centroids))
@@ -271,7 +278,7 @@ def build_case(out, name, mesh, tool, mode, size, classes, max_attempts=40):
         rng = random.Random("realparts:%s:%d" % (name, attempt))
         grow = 1.0 + 0.03 * attempt if mode in ("through", "reenter") else 1.0
         shrink = 1.0 / (1.0 + 0.05 * attempt) if mode not in ("through", "reenter") else 1.0
-        s, Rm, t = place(rng, mesh, tool, mode, size * grow * shrink)
+        s, Rm, t = place(rng, mesh, tool, mode, size * grow * shrink, attempt)
         cp, ct = tool.placed_coarse(s, Rm, t)
         frac = float(H.points_inside(H.tri_polydata(cp, ct), mesh.centroids).mean())
         out_frac = float((~H.points_inside(mesh.bpd, cp)).mean())

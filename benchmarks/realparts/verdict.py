@@ -170,6 +170,19 @@ def table(out_dir, markdown=False):
     from collections import Counter
     c = Counter(r["verdict"] for r in rows)
     print("verdicts: " + ", ".join("%s %d" % kv for kv in sorted(c.items())))
+    classes = sorted(set(k for r in rows for k in r.get("classes", [])))
+    print("by class: " + "; ".join("%s %d/%d" % (k, sum(1 for r in rows if k in r.get("classes", []) and
+                                                       r["verdict"] in ("PASS", "PASS-EXIT3")),
+                                               sum(1 for r in rows if k in r.get("classes", [])))
+                                   for k in classes))
+    st = Counter()
+    for r in rows:
+        for k, v in ((r.get("report") or {}).get("stages") or {}).items():
+            st[k] += v or 0.0
+        if r["verdict"] == "TIMEOUT" and r.get("progress"):
+            st["(timed out in) " + r["progress"][-1][1].split(":")[0].split(" ")[0]] += r["seconds"] - r["progress"][-1][0]
+    if st:
+        print("stage seconds summed over the reports: " + ", ".join("%s %.1f" % kv for kv in st.most_common(8)))
     print("%d passed, %d failed" % (n_pass, len(rows) - n_pass))
     return rows
 
