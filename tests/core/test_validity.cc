@@ -69,3 +69,27 @@ TEST_CASE("validity: random hexes (fixed seed) -- proofs hold, and folds the nin
   CHECK(proven > 1000);
   MESSAGE("nine-point valid " << nine_point_valid << ", of which fold inside " << hidden_folds << "; proven " << proven);
 }
+
+TEST_CASE("validity: the 27-point score from the derivative tables equals the point-by-point one") {
+  std::mt19937 rng(2612);
+  std::uniform_real_distribution<double> jit(-0.45, 0.45);
+  int folded = 0;
+  for (int n = 0; n < 500; ++n) {
+    auto p = unit_cube();
+    for (auto& q : p) q += Vec3(jit(rng), jit(rng), jit(rng));
+    double least = 1.0;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        for (int k = 0; k < 3; ++k) {
+          Vec3 a, b, c;
+          hexcut::detail::trilinear_jacobian(p, 0.5 * i, 0.5 * j, 0.5 * k, a, b, c);
+          const double nn = a.norm() * b.norm() * c.norm();
+          least = std::min(least, nn > 0 ? a.dot(b.cross(c)) / nn : -1.0);
+        }
+    CHECK(hexcut::hex_min_sampled(p) == doctest::Approx(least).epsilon(1e-12));
+    CHECK(hexcut::hex_validity(p, 0).min_sampled == doctest::Approx(least).epsilon(1e-12));
+    folded += least <= 0;
+  }
+  CHECK(folded > 10);  // the jitter reaches folds, so the sign is tested too
+  CHECK(folded < 490);
+}

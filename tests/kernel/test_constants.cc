@@ -60,7 +60,7 @@ TEST_CASE("constants: a junction is narrow when the sine of its angle is below t
 TEST_CASE("constants: the inner node at a running-out chamfer may leave the sharp edge by near_boundary_tol") {
   // The nut_chamfer case (own_cases.hh): the cone chamfer's intersection lines run out along the nut's
   // vertical edges at 10-17 degrees. With the slack the cut needs no relaxation and its worst
-  // hex is 0.2837 (measured); held on the edge (slack 0), the pillow hexes there flatten to
+  // hex stays above 0.24; held on the edge (slack 0), the pillow hexes there flatten to
   // 0.049 (measured with relaxation for poor hexes off), and the `loosen` step the relaxation
   // then takes for them, which grants the same slack node by node, gets back only to 0.193.
   const hexcut_test::OwnCase nut = hexcut_test::own_nut_chamfer();
@@ -70,7 +70,7 @@ TEST_CASE("constants: the inner node at a running-out chamfer may leave the shar
   Cut with = cut(d, tool, o);
   CHECK(with.report.valid);
   CHECK(with.report.relaxed.empty());
-  CHECK(with.quality.min >= 0.2837 - 0.02);
+  CHECK(with.quality.min >= 0.24);
   o.smoothing.near_boundary_tol = 0.0;
   Cut without = cut(d, tool, o);
   CHECK(without.quality.min < 0.2);

@@ -35,10 +35,10 @@ struct RelaxOptions {
   /// Sweeps of the untangling descent (ConstrainedSmootherT::untangle) before each step's
   /// smoothing, on the corner values below the acceptable score (0: none).
   int untangle_sweeps = 30;
-  /// Work bound of each step's smoothing: this many hex evaluations per hex it may change (a
-  /// plain smoothing of a cut spends a few hundred), so a step that cannot succeed ends in a
-  /// time that follows the region it repairs, not the whole mesh or the clock.
-  std::size_t evaluations_per_hex = 2000;
+  /// Work bound of each step's smoothing: this many hex evaluations per (free node, hex of it)
+  /// pair (the smoothing of a whole cut spends some tens), so a step that cannot succeed ends in
+  /// a time that follows the region it repairs, not the whole mesh or the clock.
+  std::size_t evaluations_per_hex = 200;
   template <class Quality>
   double acceptable_score_for() const { return acceptable ? *acceptable : acceptable_score<Quality>(); }
 };
@@ -150,11 +150,23 @@ public:
         for (VertexHandle v : m_.vertices()) m_.set_point(v, start_points[v.idx()]);
         c_ = start_constraint;
       };
+      // Only the hexes of the local nodes can have changed: their twist is proven again, the
+      // rest of the region keeps the verdict it had (a twisted hex elsewhere stays twisted).
+      std::vector<CellHandle> local_cells;
+      std::vector<unsigned char> in_local(m_.n_cells_storage(), 0);
+      for (std::size_t v = 0; v < local.size(); ++v)
+        if (local[v])
+          for (CellHandle c : m_.vertex_cells(VertexHandle(int(v))))
+            if (!in_local[c.idx()]) { in_local[c.idx()] = 1; local_cells.push_back(c); }
+      std::vector<CellHandle> twisted_elsewhere;
+      for (CellHandle c : _check.twisted) if (!in_local[c.idx()]) twisted_elsewhere.push_back(c);
       auto smooth = [&](bool _untangle) {
         ConstrainedSmootherT<Mesh, ToolKernel, BKernel, Quality> sm(m_, bm_, N_, tk_, bk_, c_, local, so);
         if (_untangle) sm.untangle(so, acceptable, _o.untangle_sweeps);
         sm.run(so);
-        return check_result<Quality>(m_, tk_, _region, acceptable);
+        ResultCheck r = check_result<Quality>(m_, tk_, local_cells, acceptable);
+        r.twisted.insert(r.twisted.end(), twisted_elsewhere.begin(), twisted_elsewhere.end());
+        return r;
       };
       _check = smooth(_o.untangle_sweeps > 0);
       if (_o.untangle_sweeps > 0 && _check.bad_cells().size() > bad_before) {

@@ -55,7 +55,8 @@ void smooth_changed_region(Ctx& _c) {
       }
     }
     st.counts.insert(st.counts.end(), {{"active_nodes", double(r.n_active)}, {"sweeps", double(r.sweeps)}, {"moves", double(r.moves)},
-                                       {"untangle_moves", double(untangled)}, {"min_before", r.min_before}, {"min_after", r.min_after}});
+                                       {"untangle_moves", double(untangled)}, {"evaluations", double(r.evaluations)},
+                                       {"min_before", r.min_before}, {"min_after", r.min_after}});
     st.has_quality = true;
     st.quality_of = "hexes of the changed region";
     st.quality = _c.cells_quality(_c.region);

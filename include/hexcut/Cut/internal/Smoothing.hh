@@ -150,9 +150,10 @@ public:
   double cell_quality(CellHandle _c) const {
     const auto p = m_.cell_points(_c);
     double q = hex_score<Quality>(p);
-    // strict: also the least normalised det J sampled inside (27 points and one subdivision,
-    // Validity.hh), so a hex folded between the nine points reads as inverted and gets fixed
-    if (strict_ && q > 0 && q < strict_below) q = std::min(q, hex_validity(p, 1).min_sampled);
+    // strict: also the least normalised det J at the 27 points of Validity.hh (not the
+    // subdivisions: the least sampled value is the score, the proof is the result check's), so
+    // a hex folded between the nine points reads as inverted and gets fixed
+    if (strict_ && q > 0 && q < strict_below) q = std::min(q, hex_min_sampled(p));
     return q;
   }
   std::pair<double, double> local(VertexHandle _v) const {
@@ -392,7 +393,10 @@ private:
       }
     }
     if (!G.allFinite() || !(G.norm() > 0)) return false;
-    const double mu = 1e-6 * H.trace() + 1e-300;
+    // Levenberg damping of a twentieth of the mean curvature: where the frames leave a direction
+    // nearly flat (their gradients all in a plane) the undamped step would follow rounding noise
+    // the full length of its cap; damped, it follows the gradient there, continuously.
+    const double mu = 0.05 * H.trace() / 3.0 + 1e-300;
     Vec3 d = -(H + mu * Eigen::Matrix3d::Identity()).ldlt().solve(G);
     if (!d.allFinite() || d.dot(G) >= 0) d = -G;  // never uphill
     const double dl = d.norm(), cap = 0.5 * _len;
