@@ -28,6 +28,10 @@ struct CutOptions {
   /// NAGES points nearer than this (x h) are one point: a point is exact within 0.05 h, so two
   /// that near cannot be told apart, and matched apart they would squeeze a hex between them.
   double nages_point_merge = 0.05;
+  /// Tool faces narrower than this (x h) are let go: merged into the neighbour they meet at
+  /// their weakest crease (Tool/Defeature.hh), listed in the report (step "let_go") and said in
+  /// a notice. Half a cell: a narrower face cannot have a row of quads of its own. 0: keep all.
+  double min_feature = 0.5;
   PillowMode pillow = PillowMode::Auto;
   /// Auto: no pillow layer when matching alone leaves every kept hex at the cut scoring at least
   /// this (and none inverted); the layer's own hexes would only lower the minimum there.

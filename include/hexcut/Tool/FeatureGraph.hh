@@ -69,6 +69,103 @@ inline double tool_angle_deg(const Vec3& _a, const Vec3& _b) {
 
 } // namespace detail
 
+namespace detail {
+/// The corners, curves and patches of `_g` from its feature edges (`is_feature_edge`,
+/// `feature_edges`), which build_feature_graph() decided; called again when edges are cleared
+/// (Defeature.hh).
+template <class MeshT>
+inline void assemble_feature_graph(FeatureGraph& g, const MeshT& _m) {
+  using HH = typename MeshT::HalfedgeHandle;
+  const int ne = int(_m.n_edges()), nv = int(_m.n_vertices()), nf = int(_m.n_faces());
+  g.corners.clear();
+  g.curves.clear();
+  g.n_patches = 0;
+  // Corners: feature valence != 2, or a sharp turn between the two feature edges.
+  g.is_corner.assign(nv, 0);
+  std::vector<std::vector<HH>> out(nv);  // outgoing feature halfedges, by edge index
+  for (int e : g.feature_edges) {
+    const HH h = _m.halfedge_handle(_m.edge_handle(e), 0);
+    out[_m.from_vertex_handle(h).idx()].push_back(h);
+    out[_m.to_vertex_handle(h).idx()].push_back(_m.opposite_halfedge_handle(h));
+  }
+  for (int v = 0; v < nv; ++v) {
+    const auto& o = out[v];
+    if (o.empty()) continue;
+    bool corner = o.size() != 2;
+    if (!corner) {
+      const Vec3 p = detail::tool_vec3(_m.point(_m.vertex_handle(v)));
+      const Vec3 a = detail::tool_vec3(_m.point(_m.to_vertex_handle(o[0])));
+      const Vec3 b = detail::tool_vec3(_m.point(_m.to_vertex_handle(o[1])));
+      corner = detail::tool_angle_deg(p - a, b - p) > g.angle_deg;
+    }
+    if (corner) {
+      g.is_corner[v] = 1;
+      g.corners.push_back(v);
+    }
+  }
+
+  // Curves: walk from every corner along each unused feature edge until the next corner.
+  g.edge_curve.assign(ne, -1);
+  auto walk = [&](HH _h, bool _closed) {
+    FeatureCurve c;
+    c.closed = _closed;
+    const int start = _m.from_vertex_handle(_h).idx();
+    c.vertices.push_back(start);
+    const int id = int(g.curves.size());
+    HH h = _h;
+    while (true) {
+      const int e = _m.edge_handle(h).idx();
+      g.edge_curve[e] = id;
+      c.edges.push_back(e);
+      const int v = _m.to_vertex_handle(h).idx();
+      if (g.is_corner[v] || (_closed && v == start)) {
+        if (!_closed) c.vertices.push_back(v);
+        break;
+      }
+      c.vertices.push_back(v);
+      // Not a corner: exactly two feature edges here, take the one we did not come by.
+      const auto& o = out[v];
+      h = _m.edge_handle(o[0]).idx() == e ? o[1] : o[0];
+    }
+    for (int v : c.vertices) c.points.push_back(detail::tool_vec3(_m.point(_m.vertex_handle(v))));
+    const auto f0 = _m.face_handle(_h), f1 = _m.face_handle(_m.opposite_halfedge_handle(_h));
+    c.patch[0] = f0.is_valid() ? f0.idx() : -1;  // face ids for now, patch ids below
+    c.patch[1] = f1.is_valid() ? f1.idx() : -1;
+    g.curves.push_back(std::move(c));
+  };
+  for (int v : g.corners)
+    for (HH h : out[v])
+      if (g.edge_curve[_m.edge_handle(h).idx()] < 0) walk(h, false);
+  for (int e : g.feature_edges)
+    if (g.edge_curve[e] < 0) walk(_m.halfedge_handle(_m.edge_handle(e), 0), true);
+
+  // Patches: flood fill across non-feature edges, seeds in face order.
+  g.face_patch.assign(nf, -1);
+  std::vector<int> stack;
+  for (int s = 0; s < nf; ++s) {
+    if (g.face_patch[s] >= 0) continue;
+    const int id = g.n_patches++;
+    g.face_patch[s] = id;
+    stack.assign(1, s);
+    while (!stack.empty()) {
+      const auto f = _m.face_handle(stack.back());
+      stack.pop_back();
+      for (auto h : _m.fh_range(f)) {
+        if (g.is_feature_edge[_m.edge_handle(h).idx()]) continue;
+        const auto o = _m.face_handle(_m.opposite_halfedge_handle(h));
+        if (o.is_valid() && g.face_patch[o.idx()] < 0) {
+          g.face_patch[o.idx()] = id;
+          stack.push_back(o.idx());
+        }
+      }
+    }
+  }
+  for (auto& c : g.curves)
+    for (int& p : c.patch)
+      if (p >= 0) p = g.face_patch[p];
+}
+}  // namespace detail
+
 /// Builds the feature graph. A boundary edge (open tool) counts as a feature edge; a degenerate
 /// face (no normal) makes its edges features, so degeneracies never merge patches silently.
 ///
@@ -148,89 +245,7 @@ inline FeatureGraph build_feature_graph(const MeshT& _m, double _angle_deg = 30.
     for (int e = 0; e < ne; ++e) if (g.is_feature_edge[e]) g.feature_edges.push_back(e);
   }
 
-  // Corners: feature valence != 2, or a sharp turn between the two feature edges.
-  g.is_corner.assign(nv, 0);
-  std::vector<std::vector<HH>> out(nv);  // outgoing feature halfedges, by edge index
-  for (int e : g.feature_edges) {
-    const HH h = _m.halfedge_handle(_m.edge_handle(e), 0);
-    out[_m.from_vertex_handle(h).idx()].push_back(h);
-    out[_m.to_vertex_handle(h).idx()].push_back(_m.opposite_halfedge_handle(h));
-  }
-  for (int v = 0; v < nv; ++v) {
-    const auto& o = out[v];
-    if (o.empty()) continue;
-    bool corner = o.size() != 2;
-    if (!corner) {
-      const Vec3 p = detail::tool_vec3(_m.point(_m.vertex_handle(v)));
-      const Vec3 a = detail::tool_vec3(_m.point(_m.to_vertex_handle(o[0])));
-      const Vec3 b = detail::tool_vec3(_m.point(_m.to_vertex_handle(o[1])));
-      corner = detail::tool_angle_deg(p - a, b - p) > _angle_deg;
-    }
-    if (corner) {
-      g.is_corner[v] = 1;
-      g.corners.push_back(v);
-    }
-  }
-
-  // Curves: walk from every corner along each unused feature edge until the next corner.
-  g.edge_curve.assign(ne, -1);
-  auto walk = [&](HH _h, bool _closed) {
-    FeatureCurve c;
-    c.closed = _closed;
-    const int start = _m.from_vertex_handle(_h).idx();
-    c.vertices.push_back(start);
-    const int id = int(g.curves.size());
-    HH h = _h;
-    while (true) {
-      const int e = _m.edge_handle(h).idx();
-      g.edge_curve[e] = id;
-      c.edges.push_back(e);
-      const int v = _m.to_vertex_handle(h).idx();
-      if (g.is_corner[v] || (_closed && v == start)) {
-        if (!_closed) c.vertices.push_back(v);
-        break;
-      }
-      c.vertices.push_back(v);
-      // Not a corner: exactly two feature edges here, take the one we did not come by.
-      const auto& o = out[v];
-      h = _m.edge_handle(o[0]).idx() == e ? o[1] : o[0];
-    }
-    for (int v : c.vertices) c.points.push_back(detail::tool_vec3(_m.point(_m.vertex_handle(v))));
-    const auto f0 = _m.face_handle(_h), f1 = _m.face_handle(_m.opposite_halfedge_handle(_h));
-    c.patch[0] = f0.is_valid() ? f0.idx() : -1;  // face ids for now, patch ids below
-    c.patch[1] = f1.is_valid() ? f1.idx() : -1;
-    g.curves.push_back(std::move(c));
-  };
-  for (int v : g.corners)
-    for (HH h : out[v])
-      if (g.edge_curve[_m.edge_handle(h).idx()] < 0) walk(h, false);
-  for (int e : g.feature_edges)
-    if (g.edge_curve[e] < 0) walk(_m.halfedge_handle(_m.edge_handle(e), 0), true);
-
-  // Patches: flood fill across non-feature edges, seeds in face order.
-  g.face_patch.assign(nf, -1);
-  std::vector<int> stack;
-  for (int s = 0; s < nf; ++s) {
-    if (g.face_patch[s] >= 0) continue;
-    const int id = g.n_patches++;
-    g.face_patch[s] = id;
-    stack.assign(1, s);
-    while (!stack.empty()) {
-      const auto f = _m.face_handle(stack.back());
-      stack.pop_back();
-      for (auto h : _m.fh_range(f)) {
-        if (g.is_feature_edge[_m.edge_handle(h).idx()]) continue;
-        const auto o = _m.face_handle(_m.opposite_halfedge_handle(h));
-        if (o.is_valid() && g.face_patch[o.idx()] < 0) {
-          g.face_patch[o.idx()] = id;
-          stack.push_back(o.idx());
-        }
-      }
-    }
-  }
-  for (auto& c : g.curves)
-    for (int& p : c.patch)
-      if (p >= 0) p = g.face_patch[p];
+  detail::assemble_feature_graph(g, _m);
   return g;
 }
 

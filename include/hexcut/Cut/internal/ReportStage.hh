@@ -6,11 +6,30 @@
 #include <hexcut/Cut/internal/CutContext.hh>
 #include <hexcut/Cut/internal/ResultCheck.hh>
 #include <hexcut/Quality/Validity.hh>
+#include <hexcut/Tool/Defeature.hh>
+#include <cmath>
+#include <cstdio>
 #include <algorithm>
 #include <numeric>
 
 namespace hexcut {
 namespace internal {
+
+/// The tool's feature next to a bad hex, for the message: its face and how wide it is in h
+/// (a face narrower than a cell is one the cut could let go, with a larger --min-feature).
+template <class Ctx>
+std::string feature_at(const Ctx& _c, CellHandle _bad) {
+  const auto near = _c.tk().closest(_c.mesh.cell_centroid(_bad));
+  if (near.face < 0 || std::size_t(near.face) >= _c.features.face_patch.size()) return {};
+  const int patch = _c.features.face_patch[std::size_t(near.face)];
+  const double w = patch_width(_c.features, _c.tool, patch) / _c.h();
+  char b[160];
+  if (std::isfinite(w)) std::snprintf(b, sizeof b, "; the tool there: face %d, %.2g h wide", patch, w);
+  else std::snprintf(b, sizeof b, "; the tool there: face %d", patch);
+  std::string s(b);
+  if (w < 1.0) s += " (narrower than a cell: --min-feature above that lets it go)";
+  return s;
+}
 
 /// The report's verdict from a result check (valid, counts, the bad hexes, the message).
 template <class Ctx>
@@ -23,6 +42,7 @@ void set_verdict(Ctx& _c, const ResultCheck& _chk) {
   r.invalid_reason = r.valid ? std::string()
                              : "the cut could not reach a valid mesh: " +
                                    describe(_chk, _c.mesh, [&](const Vec3& _p) { return _c.frame.to_world(_p); });
+  if (!r.valid && !r.invalid_cells.empty() && _c.tool_kernel && _c.h() > 0) r.invalid_reason += feature_at(_c, CellHandle(r.invalid_cells[0]));
 }
 
 /// The report's totals. Validity inside the hexes, beyond the nine points of the scaled

@@ -5,6 +5,7 @@
 /// checks that the two can be cut at all.
 #include <hexcut/Cut/internal/CutContext.hh>
 #include <hexcut/Cut/internal/LocalRefinement.hh>
+#include <hexcut/Tool/Defeature.hh>
 #include <cstdio>
 
 namespace hexcut {
@@ -57,6 +58,31 @@ void model_input_boundary(Ctx& _c) {
   _c.report.quality_in = _c.cells_quality(_c.live_cells());
   if (_c.report.quality_in.inverted > 0)
     _c.report.notice = std::to_string(_c.report.quality_in.inverted) + " input hexes are inverted or degenerate";
+}
+
+/// Lets go the tool faces narrower than CutOptions::min_feature x h near the mesh (Defeature.hh):
+/// each is listed in the report with its width, and a notice says how many.
+template <class Ctx>
+void defeature_tool(Ctx& _c) {
+  const double w = _c.options.min_feature * _c.h();
+  if (!(w > 0)) return;
+  _c.timed("defeature", [&](StageReport& st) {
+    const Vec3 pad = Vec3::Constant(_c.h());
+    const auto gone = defeature_narrow_patches(_c.features, _c.tool, w, _c.bk().bbox_min() - pad, _c.bk().bbox_max() + pad);
+    st.counts = {{"let_go_faces", double(gone.size())}};
+    if (gone.empty()) return;
+    _c.tool_kernel->set_patches(_c.features.face_patch, _c.features.n_patches);
+    for (const auto& g : gone) {
+      char why[160];
+      std::snprintf(why, sizeof why, "tool face %.2g h wide, narrower than the cells can follow (min feature %.2g h); merged into face %d",
+                    g.width / _c.h(), _c.options.min_feature, g.into);
+      _c.report.relaxed.push_back(RelaxedEntity{"let_go", "face", g.patch, g.at, why});
+    }
+    char note[120];
+    std::snprintf(note, sizeof note, "%zu tool faces narrower than %.2g h let go (the report lists them)", gone.size(),
+                  _c.options.min_feature);
+    _c.report.notice = _c.report.notice.empty() ? note : _c.report.notice + "; " + note;
+  });
 }
 
 }  // namespace internal
