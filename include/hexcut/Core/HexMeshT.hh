@@ -113,6 +113,23 @@ public:
     topology_valid_ = false;
     return CellHandle(int(cells_.size()) - 1);
   }
+  /// Appends another mesh's nodes and cells (with their properties: PropertyContainer::append),
+  /// the cells renumbered onto the appended nodes; a mesh of several parts, joined. The topology
+  /// is to be built again.
+  void append(const HexMeshT& _o) {
+    const std::size_t nv = points_.size(), nc = cells_.size();
+    vprops_.append(_o.vprops_, nv, _o.points_.size());
+    cprops_.append(_o.cprops_, nc, _o.cells_.size());
+    points_.insert(points_.end(), _o.points_.begin(), _o.points_.end());
+    for (std::size_t c = 0; c < _o.cells_.size(); ++c) {
+      CellVertices cv = _o.cells_[c];
+      for (auto& v : cv) v = VertexHandle(v.idx() + int(nv));
+      cells_.push_back(cv);
+      cell_deleted_.push_back(_o.cell_deleted_[c]);
+      n_deleted_cells_ += _o.cell_deleted_[c] != 0;
+    }
+    topology_valid_ = false;
+  }
   void reserve(std::size_t _nv, std::size_t _nc) { points_.reserve(_nv); cells_.reserve(_nc); cell_deleted_.reserve(_nc); }
   void clear() { *this = HexMeshT(); }
 

@@ -25,6 +25,10 @@ public:
   virtual void copy(std::size_t _from, std::size_t _to) = 0;
   /// A deep copy (a mesh copied whole, e.g. to cut again from the same input).
   virtual std::unique_ptr<BasePropertyArray> clone() const = 0;
+  /// Appends the entries of `_o`, an array of the same type (meshes joined, MeshParts.hh).
+  virtual void append(const BasePropertyArray& _o) = 0;
+  /// An empty array of the same type, name and default.
+  virtual std::unique_ptr<BasePropertyArray> empty_like() const = 0;
 
 private:
   std::string name_;
@@ -45,6 +49,11 @@ public:
   const std::type_info& type() const override { return typeid(T); }
   void copy(std::size_t _from, std::size_t _to) override { data_[_to] = data_[_from]; }
   std::unique_ptr<BasePropertyArray> clone() const override { return std::make_unique<PropertyArrayT>(*this); }
+  void append(const BasePropertyArray& _o) override {
+    const auto& d = static_cast<const PropertyArrayT&>(_o).data_;
+    data_.insert(data_.end(), d.begin(), d.end());
+  }
+  std::unique_ptr<BasePropertyArray> empty_like() const override { return std::make_unique<PropertyArrayT>(name(), def_, 0); }
   std::vector<T>& data() { return data_; }
   const std::vector<T>& data() const { return data_; }
 
@@ -123,6 +132,30 @@ public:
     std::vector<std::pair<std::string, const std::type_info*>> out;
     for (auto& p : props_) if (p) out.emplace_back(p->name(), &p->type());
     return out;
+  }
+  /// Appends `_o`'s entries (`_n_o` of them) to this container's `_n` entries: a property both
+  /// have (same name and type) gets `_o`'s values, one only this has its default, and one only
+  /// `_o` has is added, its default before.
+  void append(const PropertyContainer& _o, std::size_t _n, std::size_t _n_o) {
+    std::vector<char> used(_o.props_.size(), 0);
+    for (auto& p : props_) {
+      if (!p) continue;
+      bool found = false;
+      for (std::size_t j = 0; j < _o.props_.size() && !found; ++j)
+        if (!used[j] && _o.props_[j] && _o.props_[j]->name() == p->name() && _o.props_[j]->type() == p->type()) {
+          p->append(*_o.props_[j]);
+          used[j] = 1;
+          found = true;
+        }
+      if (!found) p->resize(_n + _n_o);
+    }
+    for (std::size_t j = 0; j < _o.props_.size(); ++j) {
+      if (used[j] || !_o.props_[j]) continue;
+      auto q = _o.props_[j]->empty_like();
+      q->resize(_n);
+      q->append(*_o.props_[j]);
+      props_.push_back(std::move(q));
+    }
   }
   std::size_t size() const { return props_.size(); }
   bool alive(int _idx) const { return _idx >= 0 && std::size_t(_idx) < props_.size() && props_[_idx]; }

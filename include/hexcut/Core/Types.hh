@@ -38,6 +38,13 @@ public:
   using Error::Error;
 };
 
+/// The tool swallows every hex of the mesh it cuts (of the whole mesh: an error; of one body of
+/// several: that body goes, HexCutterT).
+class SwallowedError : public Error {
+public:
+  using Error::Error;
+};
+
 /// The cut could not reach a valid mesh (an inverted or twisted hex, a hex inside the tool or a
 /// non-manifold boundary remains after every relaxation step). what() names where.
 class InvalidCutError : public Error {

@@ -17,6 +17,8 @@ struct CellDeletionResult {
   std::size_t n_inside = 0;           ///< centroids inside the tool
   std::size_t n_restored = 0;         ///< inside hexes kept to keep the boundary manifold
   std::size_t n_thin = 0;             ///< hexes kept because they hold a thin wall
+  std::size_t n_centre = 0;           ///< of the deleted, those with no deep node but the centre inside
+  std::size_t n_dropped = 0;          ///< kept hexes deleted to keep the boundary manifold
 };
 
 namespace detail {
@@ -72,20 +74,31 @@ int star_components(const Mesh& _m, VertexHandle _v, Pred _pred, std::vector<Cel
 /// a wall thinner than the cells (a fin, a rib between two pockets). Such a hex is kept: where
 /// a wall is a cell or two thick and crosses the grid at an angle, no column of hexes has all
 /// its nodes within `_depth` of the wall, and the node rule would cut the wall through.
-template <class Mesh, class Thin>
-CellDeletionResult classify_cells(const Mesh& _m, const std::vector<double>& _node_depth, double _depth, Thin&& _thin) {
+///
+/// `_centre_inside(c)` (optional): whether hex c's centre lies inside the tool. Such a hex goes
+/// too, whatever its nodes (a fin or a spike of the tool thinner than the cells passes between
+/// them): the result check calls a hex whose centre is inside the tool invalid, and this stage
+/// must answer the same question the same way. The repair below never brings such a hex back.
+template <class Mesh, class Thin, class CentreInside>
+CellDeletionResult classify_cells(const Mesh& _m, const std::vector<double>& _node_depth, double _depth, Thin&& _thin,
+                                  CentreInside&& _centre_inside) {
   CellDeletionResult R;
   R.remove.assign(_m.n_cells_storage(), 0);
-  std::vector<CellHandle> marked;
+  std::vector<CellHandle> marked, others;
   for (CellHandle c : _m.cells()) {
     bool in = false;
     for (VertexHandle v : _m.cell_vertices(c)) in = in || _node_depth[v.idx()] > _depth;
-    if (in) marked.push_back(c);
+    (in ? marked : others).push_back(c);
   }
+  std::vector<unsigned char> centre_in(others.size(), 0);
+  parallel_for(others.size(), [&](std::size_t i) { centre_in[i] = _centre_inside(others[i]) ? 1 : 0; });
+  std::vector<unsigned char> pinned(_m.n_cells_storage(), 0);  // centre inside: never restored
+  for (std::size_t i = 0; i < others.size(); ++i)
+    if (centre_in[i]) { marked.push_back(others[i]); pinned[others[i].idx()] = 1; ++R.n_centre; }
   std::vector<unsigned char> thin(marked.size(), 0);
   parallel_for(marked.size(), [&](std::size_t i) { thin[i] = _thin(marked[i]) ? 1 : 0; });
   for (std::size_t i = 0; i < marked.size(); ++i) {
-    if (thin[i]) { ++R.n_thin; continue; }
+    if (thin[i] && !pinned[marked[i].idx()]) { ++R.n_thin; continue; }
     R.remove[marked[i].idx()] = 1;
     ++R.n_inside;
   }
@@ -113,17 +126,34 @@ CellDeletionResult classify_cells(const Mesh& _m, const std::vector<double>& _no
       std::vector<CellHandle> small;
       int nk = detail::star_components(_m, v, kept);
       int nr = detail::star_components(_m, v, gone, &small);
+      // Restoring brings deleted hexes back; where one of them has its centre inside the tool
+      // that would leave it inside, so the kept hexes of the star go instead (the deleted
+      // region then meets itself through v, a manifold again).
+      auto pinned_in = [&](const auto& _cells) {
+        for (CellHandle c : _cells) if (gone(c) && pinned[c.idx()]) return true;
+        return false;
+      };
+      auto drop_kept = [&] {
+        for (CellHandle c : star)
+          if (kept(c)) { R.remove[c.idx()] = 1; pinned[c.idx()] = 1; ++R.n_dropped; enqueue(c, pass + 1); }
+      };
       if (nk > 1) {
         // several kept groups meet only at v: restore all deleted cells of the star
-        for (CellHandle c : star) if (gone(c)) { R.remove[c.idx()] = 0; ++R.n_restored; enqueue(c, pass + 1); }
+        if (pinned_in(star)) drop_kept();
+        else for (CellHandle c : star) if (gone(c)) { R.remove[c.idx()] = 0; ++R.n_restored; enqueue(c, pass + 1); }
       } else if (nr > 1 && !_m.is_boundary(v)) {
-        for (CellHandle c : small) { R.remove[c.idx()] = 0; ++R.n_restored; enqueue(c, pass + 1); }
+        if (pinned_in(small)) drop_kept();
+        else for (CellHandle c : small) { R.remove[c.idx()] = 0; ++R.n_restored; enqueue(c, pass + 1); }
       }
     }
   }
   return R;
 }
 
+template <class Mesh, class Thin>
+CellDeletionResult classify_cells(const Mesh& _m, const std::vector<double>& _node_depth, double _depth, Thin&& _thin) {
+  return classify_cells(_m, _node_depth, _depth, _thin, [](CellHandle) { return false; });
+}
 template <class Mesh>
 CellDeletionResult classify_cells(const Mesh& _m, const std::vector<double>& _node_depth, double _depth) {
   return classify_cells(_m, _node_depth, _depth, [](CellHandle) { return false; });

@@ -99,8 +99,18 @@ void classify_hexes(Ctx& _c) {
       if (!(l > 1e-9 * h) || l >= wall) return false;
       return tk.do_intersect_segment(g, g + (wall - l) / l * d);
     };
-    auto r = classify_cells(_c.mesh, depth, _c.options.delete_depth * h, thin);
-    st.counts = {{"inside", double(r.n_inside)}, {"restored", double(r.n_restored)}, {"thin", double(r.n_thin)}};
+    // a hex the tool surface does not cross lies wholly on one side, which its nodes decided
+    const Vec3 tlo = tk.bbox_min(), thi = tk.bbox_max();
+    auto centre_inside = [&](CellHandle c) {
+      const auto p = _c.mesh.cell_points(c);
+      Vec3 lo = p[0], hi = p[0], g = Vec3::Zero();
+      for (const auto& x : p) { lo = lo.cwiseMin(x); hi = hi.cwiseMax(x); g += x / 8.0; }
+      if ((hi.array() < tlo.array()).any() || (lo.array() > thi.array()).any()) return false;
+      return tk.do_intersect_box(lo, hi) && tk.inside(g);
+    };
+    auto r = classify_cells(_c.mesh, depth, _c.options.delete_depth * h, thin, centre_inside);
+    st.counts = {{"inside", double(r.n_inside)}, {"restored", double(r.n_restored)}, {"thin", double(r.n_thin)},
+                 {"centre_inside", double(r.n_centre)}, {"dropped", double(r.n_dropped)}};
     return r;
   });
   // the flags become a cell property (one per cell storage index, as classify_cells made them)
@@ -110,7 +120,7 @@ void classify_hexes(Ctx& _c) {
   _c.n_removed = 0;
   for (auto r : flags) _c.n_removed += r;
   if (_c.mesh.n_cells() > 0 && _c.n_removed == _c.mesh.n_cells())
-    throw Error("the tool swallows the whole mesh: all " + std::to_string(_c.mesh.n_cells()) + " hexes lie inside it");
+    throw SwallowedError("the tool swallows the whole mesh: all " + std::to_string(_c.mesh.n_cells()) + " hexes lie inside it");
 }
 
 /// Builds the cut surface Q, or ends the cut where there is nothing to match: a tool part

@@ -39,8 +39,13 @@ struct RefineOptions {
   /// curves distinct nodes where features lie closer than a cell and the matched rows room to
   /// turn.
   bool retry = true;
-  /// Refine the whole band whatever the curvature (what the retry sets).
+  /// Refine the whole band whatever the curvature (what the retry sets) ...
   bool force = false;
+  /// ... or, when these are given, the band within `focus_radius` (x local h) of them: the
+  /// places where the first cut gave something up, so the retry refines there and not round
+  /// the whole tool.
+  std::vector<Vec3> focus;
+  double focus_radius = 3.0;
 };
 
 struct RefineStats {
@@ -145,6 +150,12 @@ RefineStats refine_near_curvature(Mesh& _m, const ToolMesh& _tool, const std::ve
     if (((p + pad).array() < _tk.bbox_min().array()).any() || ((p - pad).array() > _tk.bbox_max().array()).any()) continue;
     const auto c = _tk.closest(p);
     if (c.face < 0 || c.sq_dist > _o.band * _o.band * h * h) continue;
+    if (_o.force && !_o.focus.empty()) {
+      bool near = false;
+      const double r2 = _o.focus_radius * _o.focus_radius * h * h;
+      for (const Vec3& f : _o.focus) near = near || (f - p).squaredNorm() <= r2;
+      if (!near) continue;
+    }
     marked[v] = 1;
     ++st.marked;
     const double k = kappa.at(c.face);
