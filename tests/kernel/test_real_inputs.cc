@@ -163,3 +163,18 @@ TEST_CASE("classification: a hex whose centre a thin spike of the tool reaches g
   else CHECK(r.invalid_reason.find(" inside ") != std::string::npos);
   MESSAGE("needle: valid " << r.valid << ", " << r.n_hex_out << " hexes, SJ min " << r.quality.min);
 }
+
+TEST_CASE("classification: a tool that holds every hex but leaves a layer thinner than a cell is refused by place, not called swallowing") {
+  // the box ends 0.02 below the top of the unit cube (8^3 cells, h = 0.125): a 0.16 h layer
+  const hexcut_test::Soup tool = hexcut_test::make_cube(Vec3(-0.5, -0.5, -0.5), Vec3(1.5, 1.5, 0.98));
+  HexMesh m = to_mesh(make_grid(8, 8, 8));
+  HexCutter<> cutter;
+  cutter.options().throw_if_invalid = false;
+  const CutReport r = cutter.cut(m, hexcut_test::to_mesh(tool));
+  CHECK_FALSE(r.valid);
+  CHECK(r.unchanged);
+  CHECK(m.n_cells() == 512);
+  CHECK(r.invalid_reason.find("up to 0.16 h thick") != std::string::npos);
+  CHECK(r.invalid_reason.find("cannot resolve") != std::string::npos);
+  CHECK(r.invalid_reason.find("swallows") == std::string::npos);
+}

@@ -32,6 +32,13 @@ struct CutOptions {
   /// their weakest crease (Tool/Defeature.hh), listed in the report (step "let_go") and said in
   /// a notice. Half a cell: a narrower face cannot have a row of quads of its own. 0: keep all.
   double min_feature = 0.5;
+  /// Work bound of one cut: hex evaluations the smoothing and the relaxation may spend
+  /// together, per hex of the mesh being cut (after local refinement; 0: none). A cut that
+  /// converges spends some tens to a few hundred per hex; one that cannot reach a valid mesh
+  /// would spend minutes, and ends when the bound runs out, with exit 3 and the place of its
+  /// worst hexes, in a time that follows the mesh's size, whatever the machine (evaluations,
+  /// not seconds). Such a cut is not retried on a refined mesh.
+  double work_per_hex = 2000;
   PillowMode pillow = PillowMode::Auto;
   /// Auto: no pillow layer when matching alone leaves every kept hex at the cut scoring at least
   /// this (and none inverted); the layer's own hexes would only lower the minimum there.

@@ -53,6 +53,7 @@ struct CutReport {
   } check;
   std::vector<int> invalid_cells;       ///< output cell ids that break validity (empty when valid)
   std::string invalid_reason;           ///< one line: what and where, when not valid
+  bool out_of_work = false;             ///< invalid when CutOptions::work_per_hex ran out
   std::vector<RelaxedEntity> relaxed;   ///< where exactness was given up for validity, and why
   std::vector<StageReport> stages;
   double seconds_total = 0;
@@ -109,6 +110,7 @@ inline std::string to_json(const CutReport& _r) {
        ", \"nonmanifold_edges\": " + std::to_string(_r.check.nonmanifold_edges) +
        ", \"overfull_faces\": " + std::to_string(_r.check.overfull_faces) + "},\n";
   if (!_r.valid) s += "  \"invalid_reason\": " + detail::jstr(_r.invalid_reason) + ",\n";
+  if (_r.out_of_work) s += "  \"out_of_work\": true,\n";
   s += "  \"relaxed\": [";
   for (std::size_t i = 0; i < _r.relaxed.size(); ++i) {
     const auto& e = _r.relaxed[i];

@@ -123,6 +123,7 @@ inline void merge_body_report(CutReport& _t, const CutReport& _b, int _k, std::s
   _t.validity.twisted += _b.validity.twisted;
   _t.validity.undecided += _b.validity.undecided;
   _t.validity.min_sampled = std::min(_t.validity.min_sampled, _b.validity.min_sampled);
+  _t.out_of_work = _t.out_of_work || _b.out_of_work;
   if (!_b.valid) {
     _t.valid = false;
     _t.invalid_reason += (_t.invalid_reason.empty() ? "" : "; ") + body + _b.invalid_reason;
@@ -305,7 +306,9 @@ void HexCutterT<Mesh, Traits>::cut_refining_if_needed(Mesh& _m, const ToolMesh& 
   if (may_retry) input = _m;  // in the frame
   const CutReport fresh = report_;  // what a second attempt starts from
   cut_in_frame(_m, _tool);
-  if (!may_retry || !detail::gave_up_features(report_)) return;
+  // a cut that spent its work bound without reaching a valid mesh is not tried again: the
+  // retry is for features the cells could not resolve, and on more hexes it would spend more
+  if (!may_retry || !detail::gave_up_features(report_) || report_.out_of_work) return;
   CutReport first = report_;
   Nages first_nages = nages_;
   std::vector<NodeConstraint> first_constraint = final_constraint_;
@@ -348,6 +351,8 @@ const CutReport& HexCutterT<Mesh, Traits>::cut_in_frame(Mesh& _m, const ToolMesh
   Context c(_m, _tool, opt_, weights_, report_, nages_, frame_);
   build_tool_features(c);    // setup: the tool's patches, curves, corners and its kernel
   refine_near_tool(c);       // 0. local refinement where the tool curves tightly
+  if (opt_.work_per_hex > 0)  // the work bound, by the hexes that will be cut
+    c.work_left = std::size_t(opt_.work_per_hex * double(std::max<std::size_t>(_m.n_cells(), 512)));
   model_input_boundary(c);   //    the input's boundary model and kernel, h
   defeature_tool(c);         //    tool faces narrower than the cells let go
   generate_nages(c);         // 1. NAGES

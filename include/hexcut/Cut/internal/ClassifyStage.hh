@@ -119,8 +119,21 @@ void classify_hexes(Ctx& _c) {
   flags = std::move(_c.deletion.remove);
   _c.n_removed = 0;
   for (auto r : flags) _c.n_removed += r;
-  if (_c.mesh.n_cells() > 0 && _c.n_removed == _c.mesh.n_cells())
-    throw SwallowedError("the tool swallows the whole mesh: all " + std::to_string(_c.mesh.n_cells()) + " hexes lie inside it");
+  if (_c.mesh.n_cells() > 0 && _c.n_removed == _c.mesh.n_cells()) {
+    // Every hex goes. Swallowed, unless some material outside the tool remains: a layer or
+    // sliver thinner than the cells, which no hex can hold (ends_before_matching says where).
+    double far = 0;
+    Vec3 at = Vec3::Zero();
+    for (VertexHandle v : _c.mesh.vertices()) {
+      const Vec3& p = _c.mesh.point(v);
+      if (tk.inside(p)) continue;
+      const double d = (p - tk.closest(p).point).norm();
+      if (d > far) { far = d; at = p; }
+    }
+    if (!(far > _c.options.delete_depth * h))
+      throw SwallowedError("the tool swallows the whole mesh: all " + std::to_string(_c.mesh.n_cells()) + " hexes lie inside it");
+    _c.unresolved_leftover = std::make_pair(at, far / h);
+  }
 }
 
 /// Builds the cut surface Q, or ends the cut where there is nothing to match: a tool part
@@ -130,6 +143,20 @@ void classify_hexes(Ctx& _c) {
 template <class Ctx>
 bool ends_before_matching(Ctx& _c) {
   CutReport& r = _c.report;
+  if (_c.unresolved_leftover) {
+    ResultCheck chk = check_result(_c.mesh, _c.tk(), {});
+    set_verdict(_c, chk);
+    r.valid = false;
+    char b[240];
+    const Vec3 g = _c.frame.to_world(_c.unresolved_leftover->first);
+    std::snprintf(b, sizeof b, "the tool holds every hex, but leaves material outside it up to %.2g h thick near "
+                  "(%.6g %.6g %.6g): the hexes cannot resolve it (refine the mesh there)",
+                  _c.unresolved_leftover->second, g.x(), g.y(), g.z());
+    r.invalid_reason = "the cut could not reach a valid mesh: " + std::string(b);
+    r.unchanged = true;
+    finish_report(_c);
+    return true;
+  }
   if (auto where = void_shell(_c)) {
     ResultCheck chk = check_result(_c.mesh, _c.tk(), {});  // names the hexes whose centroid it holds
     set_verdict(_c, chk);

@@ -6,6 +6,7 @@
 /// the mesh, so they follow pillowing and deletion). Every stage (Cut/internal/*Stage.hh) takes
 /// the context by reference and writes its counts and times into the report through timed().
 #include <hexcut/Core/Memory.hh>
+#include <cstdint>
 #include <hexcut/Core/Parallel.hh>
 #include <hexcut/Core/ScopedProperty.hh>
 #include <hexcut/Cut/internal/BoundaryModel.hh>
@@ -60,6 +61,19 @@ struct CutContextT {
   Nages& nages;
   const CutFrame& frame;
   const std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
+  /// CutOptions::work_per_hex times the input's hexes, less what the smoothing and the
+  /// relaxation spent; SIZE_MAX when unbounded
+  std::size_t work_left = SIZE_MAX;
+  bool out_of_work() const { return work_left == 0; }
+  /// a smoothing's evaluation bound: its own, within what the cut has left
+  std::size_t work_bound(std::size_t _own) const {
+    if (work_left == SIZE_MAX) return _own;
+    const std::size_t left = std::max<std::size_t>(work_left, 1);
+    return _own ? std::min(_own, left) : left;
+  }
+  void spend(std::size_t _evaluations) {
+    if (work_left != SIZE_MAX) work_left -= std::min(work_left, _evaluations);
+  }
 
   // ---- setup ----
   FeatureGraph features;                   ///< the tool's patches, sharp curves and corners
@@ -76,6 +90,9 @@ struct CutContextT {
   /// per hex: 1 = inside the tool, deleted after pillowing (0 for the hexes pillowing adds)
   std::optional<ScopedCellPropertyT<unsigned char, Mesh>> remove;
   std::size_t n_removed = 0;
+  /// every hex goes, yet material outside the tool remains, thinner than the cells: the
+  /// node farthest outside and its distance to the tool (x h)
+  std::optional<std::pair<Vec3, double>> unresolved_leftover;
   CutSurface surface;           ///< Q: the quads between kept and deleted hexes
   MatchState match;             ///< where each Q node goes, and what it is bound to
   QualityStats matched;         ///< scaled Jacobian of the kept hexes at the cut, nodes matched, no pillow

@@ -24,11 +24,17 @@ void smooth_changed_region(Ctx& _c) {
     std::vector<NodeConstraint>& constraint = _c.constraint->values();
     const std::vector<Vec3> start_points = m.points();
     const std::vector<NodeConstraint> start_constraint = constraint;
+    std::size_t spent = 0;
     auto smooth_with = [&](bool _untangle_first, std::size_t& _untangled) {
+      SmoothingOptions so = o.smoothing;
+      so.max_evaluations = _c.work_bound(so.max_evaluations);
       ConstrainedSmootherT<Mesh, Kernel, Kernel, typename Ctx::Quality> sm(m, _c.boundary, _c.nages, _c.tk(), _c.bk(), constraint,
-                                                                           _c.active->values(), o.smoothing);
-      _untangled = _untangle_first ? sm.untangle(o.smoothing, o.smoothing.untangle_target, o.smoothing.untangle_sweeps) : 0;
-      return sm.run(o.smoothing);
+                                                                           _c.active->values(), so);
+      _untangled = _untangle_first ? sm.untangle(so, so.untangle_target, so.untangle_sweeps) : 0;
+      SmoothingResult res = sm.run(so);
+      _c.spend(res.evaluations);
+      spent += res.evaluations;
+      return res;
     };
     std::size_t untangled = 0;
     auto r = smooth_with(false, untangled);
@@ -55,7 +61,7 @@ void smooth_changed_region(Ctx& _c) {
       }
     }
     st.counts.insert(st.counts.end(), {{"active_nodes", double(r.n_active)}, {"sweeps", double(r.sweeps)}, {"moves", double(r.moves)},
-                                       {"untangle_moves", double(untangled)}, {"evaluations", double(r.evaluations)},
+                                       {"untangle_moves", double(untangled)}, {"evaluations", double(spent)},
                                        {"min_before", r.min_before}, {"min_after", r.min_after}});
     st.has_quality = true;
     st.quality_of = "hexes of the changed region";
