@@ -153,6 +153,10 @@ if(HEXCUT_BUILD_EXAMPLES AND HEXCUT_WITH_CGAL)
     COMMAND ${HEXCUT_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/repro_cli.sh
       $<TARGET_FILE:hexcut-cli> ${_hexcut_shared}/repro)
   set_tests_properties(hexcut_cli_repro PROPERTIES TIMEOUT 1200 LABELS cli SKIP_RETURN_CODE 77)
+  # Each public case's output cut again by its own tool: exit 0, unchanged (issue 27).
+  add_test(NAME hexcut_cli_recut
+    COMMAND ${HEXCUT_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/recut_cli.sh $<TARGET_FILE:hexcut-cli> ${_hexcut_shared}/cases)
+  set_tests_properties(hexcut_cli_recut PROPERTIES TIMEOUT 600 LABELS cli SKIP_RETURN_CODE 77)
   # Every reader on its fuzz corpus and regression inputs under a 1.5 GiB address-space limit:
   # exit 0, or exit 2 in one line naming the file (never a bare std::bad_alloc).
   add_test(NAME hexcut_cli_reader_memory

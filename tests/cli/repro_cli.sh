@@ -6,8 +6,8 @@
 # the exit codes listed, with one stderr line on 2 and 3 (and, where a row says "no chatter",
 # none on 0: runs are -q), no output file on 2 and 3, and never a signal. inputs/ rows get 60 s;
 # inputs2/ rows 20 s and 1.5 GiB of address space. Exit 0 runs are valid by the cut's own check
-# (an invalid cut exits 3). Rows marked pending are fixed elsewhere (issue 27's re-cut and
-# relaxation work): they are run and shown, but do not fail this test until that lands.
+# (an invalid cut exits 3). A row marked pending (a fix that has not landed) is run and shown,
+# but does not fail this test.
 # Prints one line per input; exits 0 iff all are as listed, 77 (skipped) without REPRO_DIR.
 set -uo pipefail
 cut=${1:?usage: repro_cli.sh HEXCUT REPRO_DIR}
@@ -82,13 +82,13 @@ if [[ -d "$repro/inputs2" ]]; then
   check p2_inp_include_main.inp cylinder.stl 0 quiet
   check p2_inp_include_etc_passwd.inp cylinder.stl 2 "" "outside the deck's folder"
   check p2_inp_meshio_c3d8rh.inp cylinder.stl 0
-  check plate.vtk p1_slow_ply.ply 0 pending
-  check plate.vtk p1_slow_two_components.off 0 pending
+  check plate.vtk p1_slow_ply.ply 0
+  check plate.vtk p1_slow_two_components.off 0
   check p1_slow_mesh_bin_openmesh.vtk cylinder.stl 2 "" "overlaps other hexes"
-  check p4_plate_cut1.vtk cylinder.stl 0 pending
-  check p4_through_hole_cut1.vtk p4_through_hole_tool.stl 0 pending
-  check p4_nut_chamfer_cut1.vtk p4_nut_chamfer_tool.stl 0 pending
-  check plate.vtk p4_huge_box_all_but_top_sliver.stl 0,3 pending
+  check p4_plate_cut1.vtk cylinder.stl 0
+  check p4_through_hole_cut1.vtk p4_through_hole_tool.stl 0
+  check p4_nut_chamfer_cut1.vtk p4_nut_chamfer_tool.stl 0
+  check plate.vtk p4_huge_box_all_but_top_sliver.stl 0,3 "" "cannot resolve"
   # the Exodus writer's scratch file: links planted at its old, predictable names change nothing
   if [[ -f exo_tmp_symlink.sh ]]; then
     got=$(HEXCUT="$cut" bash exo_tmp_symlink.sh 2>&1)
