@@ -31,7 +31,7 @@ struct Args {
   double delete_depth = -1;
   double thin_wall = -1;
   double min_feature = -1;
-  double work_per_hex = -1;
+  double work_per_node = -1;
   double min_sj = -1;  ///< --min-sj: exit 1 when the output's least scaled Jacobian is below it
 };
 
@@ -64,8 +64,8 @@ const char* const help_text =
     "                       two tool faces (default 2; 0 turns it off)\n"
     "  --min-feature F      let go tool faces narrower than F h, listed in the report\n"
     "                       (default 0.5; 0 keeps every face)\n"
-    "  --work-per-hex W     smoothing work bound, evaluations per hex (default 2000;\n"
-    "                       0: none); a cut that spends it without a valid mesh exits 3\n"
+    "  --work-per-node W    smoothing work bound, evaluations per movable node (default\n"
+    "                       6000; 0: none); a cut that spends it without a valid mesh exits 3\n"
     "  --min-sj Q           exit 1 (the output still written) when its least scaled Jacobian\n"
     "                       is below Q, 0 to 1\n"
     "  --no-relax           no validity fallback (the report then shows the first result)\n"
@@ -128,7 +128,7 @@ Args parse(int argc, char** argv) {
     else if (s == "--delete-depth") a.delete_depth = number("--delete-depth", value());
     else if (s == "--thin-wall") a.thin_wall = number("--thin-wall", value());
     else if (s == "--min-feature") a.min_feature = number("--min-feature", value());
-    else if (s == "--work-per-hex") a.work_per_hex = number("--work-per-hex", value());
+    else if (s == "--work-per-node") a.work_per_node = number("--work-per-node", value());
     else if (s == "--min-sj") {
       a.min_sj = number("--min-sj", value());
       if (a.min_sj > 1) usage_error("--min-sj needs a number from 0 to 1, got '" + std::string(argv[i]) + "'");
@@ -277,7 +277,7 @@ int main(int argc, char** argv) {
     if (args.delete_depth >= 0) opt.delete_depth = args.delete_depth;
     if (args.thin_wall >= 0) opt.thin_wall = args.thin_wall;
     if (args.min_feature >= 0) opt.min_feature = args.min_feature;
-    if (args.work_per_hex >= 0) opt.work_per_hex = args.work_per_hex;
+    if (args.work_per_node >= 0) opt.work_per_node = args.work_per_node;
     // progress on a terminal: each stage with the time since the start, once the run has taken
     // a second (scripts reading stderr keep their one line)
     if (!args.quiet && isatty(2))

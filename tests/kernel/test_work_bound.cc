@@ -1,6 +1,6 @@
-// The cut's work bound (CutOptions::work_per_hex): the smoothing and the relaxation spend
-// hex evaluations from one account sized by the input, so a cut that cannot converge ends in a
-// time that follows the input, and says so; a cut that converges never meets the bound.
+// The cut's work bound (CutOptions::work_per_node): the smoothing and the relaxation spend
+// hex evaluations from one account sized by the changed region, so a cut that cannot converge
+// ends in a time that follows that region, and says so; a cut that converges never meets it.
 #include <doctest/doctest.h>
 
 #include <hexcut/hexcut.hh>
@@ -23,7 +23,7 @@ double stage_count(const CutReport& _r, const std::string& _stage, const std::st
 }  // namespace
 
 TEST_CASE("work bound: the own cases converge far inside it") {
-  const double bound = CutOptions{}.work_per_hex;
+  const double bound = CutOptions{}.work_per_node;
   for (const auto& oc : hexcut_test::own_cases()) {
     CAPTURE(oc.name);
     HexMesh m = to_mesh(oc.mesh);
@@ -33,8 +33,10 @@ TEST_CASE("work bound: the own cases converge far inside it") {
     CHECK(r.valid);
     CHECK_FALSE(r.out_of_work);
     const double spent = stage_count(r, "smooth", "evaluations") + stage_count(r, "relax", "evaluations");
-    MESSAGE(oc.name << ": " << spent / double(n_in) << " evaluations per input hex");
-    CHECK(spent < 0.25 * bound * double(std::max<std::size_t>(n_in, 512)));
+    const double nodes = std::max(stage_count(r, "smooth", "active_nodes"), 512.0);
+    MESSAGE(oc.name << ": " << spent / nodes << " evaluations per movable node, " << n_in << " hexes in");
+    CHECK(spent > 0);
+    CHECK(spent < 0.75 * bound * nodes);
   }
 }
 
@@ -48,7 +50,7 @@ TEST_CASE("work bound: one evaluation per hex stops the smoothing after its firs
 
   HexMesh m = to_mesh(oc.mesh);
   HexCutter<> b;
-  b.options().work_per_hex = 1;
+  b.options().work_per_node = 1;
   b.options().throw_if_invalid = false;
   const CutReport r = b.cut(m, hexcut_test::to_mesh(oc.tool));
   CHECK(stage_count(r, "smooth", "sweeps") == 1);

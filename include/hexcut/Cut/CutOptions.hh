@@ -33,12 +33,13 @@ struct CutOptions {
   /// a notice. Half a cell: a narrower face cannot have a row of quads of its own. 0: keep all.
   double min_feature = 0.5;
   /// Work bound of one cut: hex evaluations the smoothing and the relaxation may spend
-  /// together, per hex of the mesh being cut (after local refinement; 0: none). A cut that
-  /// converges spends some tens to a few hundred per hex; one that cannot reach a valid mesh
-  /// would spend minutes, and ends when the bound runs out, with exit 3 and the place of its
-  /// worst hexes, in a time that follows the mesh's size, whatever the machine (evaluations,
-  /// not seconds). Such a cut is not retried on a refined mesh.
-  double work_per_hex = 2000;
+  /// together, per node the smoothing may move (the changed region; at least 512 nodes
+  /// counted; 0: no bound). The smoothing of a cut spends some hundreds to 3000 per node
+  /// whether it succeeds or not; a cut that cannot reach a valid mesh would then spend minutes
+  /// in the relaxation, and ends instead when the bound runs out, with exit 3 and the place of
+  /// its worst hexes, in a time that follows the changed region, whatever the machine
+  /// (evaluations, not seconds). The retry on a refined mesh has a bound of its own.
+  double work_per_node = 6000;
   PillowMode pillow = PillowMode::Auto;
   /// Auto: no pillow layer when matching alone leaves every kept hex at the cut scoring at least
   /// this (and none inverted); the layer's own hexes would only lower the minimum there.

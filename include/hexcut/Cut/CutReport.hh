@@ -53,7 +53,7 @@ struct CutReport {
   } check;
   std::vector<int> invalid_cells;       ///< output cell ids that break validity (empty when valid)
   std::string invalid_reason;           ///< one line: what and where, when not valid
-  bool out_of_work = false;             ///< invalid when CutOptions::work_per_hex ran out
+  bool out_of_work = false;             ///< invalid when CutOptions::work_per_node ran out
   std::vector<RelaxedEntity> relaxed;   ///< where exactness was given up for validity, and why
   std::vector<StageReport> stages;
   double seconds_total = 0;

@@ -306,9 +306,9 @@ void HexCutterT<Mesh, Traits>::cut_refining_if_needed(Mesh& _m, const ToolMesh& 
   if (may_retry) input = _m;  // in the frame
   const CutReport fresh = report_;  // what a second attempt starts from
   cut_in_frame(_m, _tool);
-  // a cut that spent its work bound without reaching a valid mesh is not tried again: the
-  // retry is for features the cells could not resolve, and on more hexes it would spend more
-  if (!may_retry || !detail::gave_up_features(report_) || report_.out_of_work) return;
+  // (a first cut that spent its work bound is retried too: features the cells cannot resolve
+  // are what makes the relaxation spend it, and the retry has its own bound)
+  if (!may_retry || !detail::gave_up_features(report_)) return;
   CutReport first = report_;
   Nages first_nages = nages_;
   std::vector<NodeConstraint> first_constraint = final_constraint_;
@@ -351,8 +351,6 @@ const CutReport& HexCutterT<Mesh, Traits>::cut_in_frame(Mesh& _m, const ToolMesh
   Context c(_m, _tool, opt_, weights_, report_, nages_, frame_);
   build_tool_features(c);    // setup: the tool's patches, curves, corners and its kernel
   refine_near_tool(c);       // 0. local refinement where the tool curves tightly
-  if (opt_.work_per_hex > 0)  // the work bound, by the hexes that will be cut
-    c.work_left = std::size_t(opt_.work_per_hex * double(std::max<std::size_t>(_m.n_cells(), 512)));
   model_input_boundary(c);   //    the input's boundary model and kernel, h
   defeature_tool(c);         //    tool faces narrower than the cells let go
   generate_nages(c);         // 1. NAGES

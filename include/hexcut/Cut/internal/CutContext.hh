@@ -61,8 +61,8 @@ struct CutContextT {
   Nages& nages;
   const CutFrame& frame;
   const std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
-  /// CutOptions::work_per_hex times the input's hexes, less what the smoothing and the
-  /// relaxation spent; SIZE_MAX when unbounded
+  /// CutOptions::work_per_node times the nodes the smoothing may move, less what the
+  /// smoothing and the relaxation spent; SIZE_MAX when unbounded
   std::size_t work_left = SIZE_MAX;
   bool out_of_work() const { return work_left == 0; }
   /// a smoothing's evaluation bound: its own, within what the cut has left

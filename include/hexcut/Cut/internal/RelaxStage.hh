@@ -36,7 +36,7 @@ void relax_until_valid(Ctx& _c) {
     set_verdict(_c, chk);
     if (!chk.valid() && _c.out_of_work()) {
       _c.report.out_of_work = true;
-      _c.report.invalid_reason += "; the cut's work bound ran out (CutOptions::work_per_hex)";
+      _c.report.invalid_reason += "; the cut's work bound ran out (CutOptions::work_per_node)";
     }
   });
 }

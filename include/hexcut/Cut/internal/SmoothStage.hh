@@ -24,6 +24,12 @@ void smooth_changed_region(Ctx& _c) {
     std::vector<NodeConstraint>& constraint = _c.constraint->values();
     const std::vector<Vec3> start_points = m.points();
     const std::vector<NodeConstraint> start_constraint = constraint;
+    // the cut's work bound, by the nodes that may move (CutOptions::work_per_node)
+    if (o.work_per_node > 0) {
+      std::size_t n_active = 0;
+      for (unsigned char a : _c.active->values()) n_active += a != 0;
+      _c.work_left = std::size_t(o.work_per_node * double(std::max<std::size_t>(n_active, 512)));
+    }
     std::size_t spent = 0;
     auto smooth_with = [&](bool _untangle_first, std::size_t& _untangled) {
       SmoothingOptions so = o.smoothing;
