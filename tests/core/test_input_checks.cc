@@ -28,9 +28,29 @@ std::string error_of(F&& _f) {
   return "";
 }
 
+/// One 2 x 2 x 1 grid on [0, 2] x [0, 1] x [0, 0.5] whose hex at x > 1, y < 0.5 has its own
+/// copies of the two nodes at x = 1, y = 0: the face it shared with its neighbour at x < 1
+/// becomes two boundary faces on the same points, a crack inside one body (its tip at y = 0.5).
+MeshData cracked_body() {
+  MeshData m = make_grid(2, 2, 1, Vec3(0, 0, 0), Vec3(2, 1, 0.5));
+  for (auto& h : m.hexes) {
+    Vec3 c = Vec3::Zero();
+    for (int v : h) c += m.points[std::size_t(v)] / 8.0;
+    if (!(c.x() > 1 && c.y() < 0.5)) continue;
+    for (int& v : h) {
+      const Vec3 p = m.points[std::size_t(v)];
+      if (p.x() == 1.0 && p.y() == 0.0) {
+        m.points.push_back(p);
+        v = int(m.points.size()) - 1;
+      }
+    }
+  }
+  return m;
+}
+
 /// Two 2 x 2 x 1 blocks side by side on [0, 2] x [0, 1] x [0, 0.5], each with its own nodes:
-/// the faces at x = 1 are a crack (the same points, two sets of nodes).
-MeshData cracked_blocks() {
+/// the faces at x = 1 are a block interface (two bodies), not a crack.
+MeshData two_blocks() {
   MeshData a = make_grid(2, 2, 1, Vec3(0, 0, 0), Vec3(1, 1, 0.5)), b = make_grid(2, 2, 1, Vec3(1, 0, 0), Vec3(2, 1, 0.5));
   const int n = int(a.points.size());
   a.points.insert(a.points.end(), b.points.begin(), b.points.end());
@@ -71,13 +91,16 @@ TEST_CASE("input: a hex with another hex's node inside it is unusable, named wit
 }
 
 TEST_CASE("input: a tool across a crack of duplicated nodes is refused; one away from it is not") {
-  const HexMesh m = to_mesh(cracked_blocks());
+  const HexMesh m = to_mesh(cracked_body());
   const ToolMesh across = make_box_tool(Vec3(0.7, 0.3, -0.1), Vec3(1.3, 0.7, 0.6));
   CHECK(error_of([&] { internal::check_mesh_boundary<EigenKernel>(m, across); }) ==
-        "the tool crosses a crack in the mesh: 4 boundary faces lie on the same points as other boundary faces (duplicated nodes; "
+        "the tool crosses a crack in the mesh: 2 boundary faces lie on the same points as other boundary faces (duplicated nodes; "
         "the first near 1 0.25 0.25); merge the nodes there, or keep the tool away from them");
-  const ToolMesh away = make_box_tool(Vec3(0.1, 0.1, -0.1), Vec3(0.4, 0.4, 0.6));
+  const ToolMesh away = make_box_tool(Vec3(0.1, 0.6, -0.1), Vec3(0.4, 0.9, 0.6));
   CHECK(error_of([&] { internal::check_mesh_boundary<EigenKernel>(m, away); }) == "");
+  // the same faces between two bodies are a block interface: cut body by body, not refused
+  const HexMesh blocks = to_mesh(two_blocks());
+  CHECK(error_of([&] { internal::check_mesh_boundary<EigenKernel>(blocks, across); }) == "");
 }
 
 TEST_CASE("input: a non-manifold boundary edge the tool never reaches is refused; one it reaches is not") {

@@ -3,6 +3,7 @@
 /// Before a cut: the inputs are refused where no stage could work with them (coordinates out
 /// of range, a tool that is not a closed, manifold, outward, self-intersection-free surface),
 /// and the frame the cut computes in is fitted to them (CutFrame, CutContext.hh).
+#include <hexcut/Core/MeshParts.hh>
 #include <hexcut/Cut/internal/CutContext.hh>
 #include <hexcut/Tool/ToolCheck.hh>
 #include <algorithm>
@@ -27,8 +28,10 @@ struct has_self_intersection<K, T, std::void_t<decltype(K::self_intersection(std
 namespace internal {
 
 /// Two defects of the input's boundary that no cut can work with where the tool meets them:
-///  - a crack: boundary quads on the same four points but different nodes (duplicated nodes
-///    along an internal surface, or unmerged parts that touch). Where the tool's surface comes
+///  - a crack: boundary quads of one body on the same four points but different nodes
+///    (duplicated nodes along an internal surface of a body). Two bodies that touch so, as the
+///    blocks of a multi-block mesh do at their interface, are cut one by one
+///    (Core/MeshParts.hh) and are no crack. Where the tool's surface comes
 ///    within a quad's circumradius of such a quad, the cut would match both copies to the
 ///    same curves and faces (it hangs or folds there);
 ///  - a non-manifold boundary edge (on more than two boundary quads): the result's boundary
@@ -51,9 +54,15 @@ void check_mesh_boundary(const Mesh& _m, const ToolMesh& _tool) {
   std::vector<std::pair<Key, FaceHandle>> faces;
   for (FaceHandle f : _m.boundary_faces()) faces.emplace_back(key(f), f);
   std::sort(faces.begin(), faces.end(), [](const auto& _a, const auto& _b) { return _a.first < _b.first; });
+  int n_bodies = 0;
+  const std::vector<int> body = cell_bodies(_m, n_bodies);
+  auto body_of = [&](FaceHandle _f) { return body[std::size_t(_m.face_cells(_f)[0].idx())]; };
   std::vector<FaceHandle> crack;
   for (std::size_t i = 0; i + 1 < faces.size(); ++i)
-    if (faces[i].first == faces[i + 1].first) { crack.push_back(faces[i].second); crack.push_back(faces[i + 1].second); }
+    if (faces[i].first == faces[i + 1].first && body_of(faces[i].second) == body_of(faces[i + 1].second)) {
+      crack.push_back(faces[i].second);
+      crack.push_back(faces[i + 1].second);
+    }
   std::vector<EdgeHandle> nonmanifold;
   for (EdgeHandle e : _m.edges()) {
     if (!_m.is_boundary(e)) continue;
