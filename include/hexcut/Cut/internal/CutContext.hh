@@ -6,7 +6,6 @@
 /// the mesh, so they follow pillowing and deletion). Every stage (Cut/internal/*Stage.hh) takes
 /// the context by reference and writes its counts and times into the report through timed().
 #include <hexcut/Core/Memory.hh>
-#include <cstdint>
 #include <hexcut/Core/Parallel.hh>
 #include <hexcut/Core/ScopedProperty.hh>
 #include <hexcut/Cut/internal/BoundaryModel.hh>
@@ -16,6 +15,7 @@
 #include <hexcut/Cut/internal/CutSurface.hh>
 #include <hexcut/Cut/internal/Matching.hh>
 #include <hexcut/Cut/internal/Nages.hh>
+#include <hexcut/Cut/internal/WorkAccount.hh>
 #include <hexcut/Quality/QualityStats.hh>
 #include <hexcut/Tool/FeatureGraph.hh>
 #include <hexcut/Tool/ToolMesh.hh>
@@ -63,17 +63,7 @@ struct CutContextT {
   const std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
   /// CutOptions::work_per_node times the nodes the smoothing may move, less what the
   /// smoothing and the relaxation spent; SIZE_MAX when unbounded
-  std::size_t work_left = SIZE_MAX;
-  bool out_of_work() const { return work_left == 0; }
-  /// a smoothing's evaluation bound: its own, within what the cut has left
-  std::size_t work_bound(std::size_t _own) const {
-    if (work_left == SIZE_MAX) return _own;
-    const std::size_t left = std::max<std::size_t>(work_left, 1);
-    return _own ? std::min(_own, left) : left;
-  }
-  void spend(std::size_t _evaluations) {
-    if (work_left != SIZE_MAX) work_left -= std::min(work_left, _evaluations);
-  }
+  WorkAccount work;
 
   // ---- setup ----
   FeatureGraph features;                   ///< the tool's patches, sharp curves and corners

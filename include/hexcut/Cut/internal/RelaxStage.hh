@@ -26,15 +26,15 @@ void relax_until_valid(Ctx& _c) {
                  debug_nodes(_c, c));
     if (!chk.inverted.empty() || !chk.twisted.empty() || !chk.poor.empty()) {
       RelaxationT<Mesh, Kernel, Kernel, Quality> rx(m, _c.boundary, _c.nages, _c.tk(), _c.bk(), _c.constraint->values(), _c.active->values());
-      chk = rx.run(std::move(chk), _c.region, o.relax, o.smoothing, _c.report.relaxed, &_c.work_left);
+      chk = rx.run(std::move(chk), _c.region, o.relax, o.smoothing, _c.report.relaxed, &_c.work);
       st.counts.emplace_back("evaluations", double(rx.evaluations()));
     }
     st.counts.emplace_back("relaxed", double(_c.report.relaxed.size()));
     st.counts.emplace_back("bad_after", double(chk.bad_cells().size()));
     st.counts.emplace_back("poor_after", double(chk.poor.size()));
-    st.counts.emplace_back("out_of_work", _c.out_of_work() ? 1.0 : 0.0);
+    st.counts.emplace_back("out_of_work", _c.work.exhausted() ? 1.0 : 0.0);
     set_verdict(_c, chk);
-    if (!chk.valid() && _c.out_of_work()) {
+    if (!chk.valid() && _c.work.exhausted()) {
       _c.report.out_of_work = true;
       _c.report.invalid_reason += "; the cut's work bound ran out (CutOptions::work_per_node)";
     }

@@ -18,6 +18,7 @@
 #include <hexcut/Cut/internal/EdgeRings.hh>
 #include <hexcut/Cut/internal/ResultCheck.hh>
 #include <hexcut/Cut/internal/Smoothing.hh>
+#include <hexcut/Cut/internal/WorkAccount.hh>
 #include <optional>
 #include <string>
 
@@ -52,10 +53,10 @@ public:
 
   /// Runs the steps while `_check` finds inverted or twisted hexes. `_region` (the hexes whose
   /// twist is checked) grows by the hexes the steps touch. Returns the final check.
-  /// `_work_left`: the cut's work bound (CutContext::work_left), spent by each step's
+  /// `_work`: the cut's work account (CutContext::work), spent by each step's
   /// smoothing; the steps end when it is gone.
   ResultCheck run(ResultCheck _check, std::vector<CellHandle>& _region, const RelaxOptions& _o,
-                  const SmoothingOptions& _so, std::vector<RelaxedEntity>& _log, std::size_t* _work_left = nullptr) {
+                  const SmoothingOptions& _so, std::vector<RelaxedEntity>& _log, WorkAccount* _work = nullptr) {
     static const char* steps[] = {"widen", "loosen", "unmatch_curve", "unmatch_face"};
     for (const char* step : steps) {
       const std::string st(step);
@@ -66,7 +67,7 @@ public:
       const bool for_poor = widen || st == "loosen";
       const bool poor_only = bad.empty();
       if (for_poor) bad.insert(bad.end(), _check.poor.begin(), _check.poor.end());
-      if (bad.empty() || !_o.enabled || (_work_left && *_work_left == 0)) break;
+      if (bad.empty() || !_o.enabled || (_work && _work->exhausted())) break;
       // per cell: 0 fine, 1 inverted, 2 twisted, 3 poor (the reason logged for its nodes)
       std::vector<unsigned char> is_bad(m_.n_cells_storage(), 0);
       for (CellHandle c : _check.inverted) is_bad[c.idx()] = 1;
@@ -133,7 +134,7 @@ public:
       std::size_t n_local_hexes = 0;
       for (std::size_t v = 0; v < local.size(); ++v) if (local[v]) n_local_hexes += m_.vertex_cells(VertexHandle(int(v))).size();
       so.max_evaluations = _o.evaluations_per_hex * std::max<std::size_t>(n_local_hexes, 8);
-      if (_work_left && *_work_left != SIZE_MAX) so.max_evaluations = std::min(so.max_evaluations, std::max<std::size_t>(*_work_left, 1));
+      if (_work && so.max_evaluations) so.max_evaluations = _work->bound(so.max_evaluations);
       // untangle first (it may trade one hex for two), and if that leaves more hexes unusable
       // than the step found, the step again from the same start with max-min moves only,
       // which never make a valid hex invalid
@@ -168,7 +169,7 @@ public:
         if (_untangle) sm.untangle(so, acceptable, _o.untangle_sweeps);
         const SmoothingResult res = sm.run(so);
         evaluations_ += res.evaluations;
-        if (_work_left && *_work_left != SIZE_MAX) *_work_left -= std::min(*_work_left, res.evaluations);
+        if (_work) _work->spend(res.evaluations);
         ResultCheck r = check_result<Quality>(m_, tk_, local_cells, acceptable);
         r.twisted.insert(r.twisted.end(), twisted_elsewhere.begin(), twisted_elsewhere.end());
         return r;

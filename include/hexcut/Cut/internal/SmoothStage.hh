@@ -28,17 +28,17 @@ void smooth_changed_region(Ctx& _c) {
     if (o.work_per_node > 0) {
       std::size_t n_active = 0;
       for (unsigned char a : _c.active->values()) n_active += a != 0;
-      _c.work_left = std::size_t(o.work_per_node * double(std::max<std::size_t>(n_active, 512)));
+      _c.work.left = std::size_t(o.work_per_node * double(std::max<std::size_t>(n_active, 512)));
     }
     std::size_t spent = 0;
     auto smooth_with = [&](bool _untangle_first, std::size_t& _untangled) {
       SmoothingOptions so = o.smoothing;
-      so.max_evaluations = _c.work_bound(so.max_evaluations);
+      so.max_evaluations = _c.work.bound(so.max_evaluations);
       ConstrainedSmootherT<Mesh, Kernel, Kernel, typename Ctx::Quality> sm(m, _c.boundary, _c.nages, _c.tk(), _c.bk(), constraint,
                                                                            _c.active->values(), so);
       _untangled = _untangle_first ? sm.untangle(so, so.untangle_target, so.untangle_sweeps) : 0;
       SmoothingResult res = sm.run(so);
-      _c.spend(res.evaluations);
+      _c.work.spend(res.evaluations);
       spent += res.evaluations;
       return res;
     };
